@@ -1,0 +1,2 @@
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+include(${CMAKE_CURRENT_LIST_DIR}/PamorXsimd.cmake)

@@ -1,0 +1,13 @@
+# pamor_target_warnings(<target>): the project's warning set on a compiled target.
+function(pamor_target_warnings target)
+  if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+    if(PAMOR_WARNINGS_AS_ERRORS)
+      target_compile_options(${target} PRIVATE -Werror)
+    endif()
+  endif()
+  if(PAMOR_SANITIZE)
+    target_compile_options(${target} PRIVATE -fsanitize=${PAMOR_SANITIZE} -fno-omit-frame-pointer -fno-sanitize-recover=all)
+    target_link_options(${target} PRIVATE -fsanitize=${PAMOR_SANITIZE})
+  endif()
+endfunction()

@@ -1,0 +1,1 @@
+message(STATUS "pamor: plugin 'dds' not built yet")

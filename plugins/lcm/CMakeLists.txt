@@ -1,0 +1,1 @@
+message(STATUS "pamor: plugin 'lcm' not built yet")
