@@ -1,0 +1,1 @@
+pamor_add_test(test_kinematics test_kinematics.cpp)
