@@ -66,11 +66,11 @@ install(DIRECTORY include/pamor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS pamor_core EXPORT pamorTargets)
 install(EXPORT pamorTargets NAMESPACE pamor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
 configure_package_config_file(cmake/pamorConfig.cmake.in ${CMAKE_CURRENT_BINARY_DIR}/pamorConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor PATH_VARS CMAKE_INSTALL_DATADIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pamorConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pamorConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/pamorConfigVersion.cmake
-  cmake/PamorXsimd.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
+  cmake/PamorXsimd.cmake cmake/PamorFindMujoco.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pamor/assets)
 
 message(STATUS "pamor ${PROJECT_VERSION}: plugins [${PAMOR_ENABLED_PLUGINS}]")

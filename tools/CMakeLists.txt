@@ -1,1 +1,9 @@
-# the pamor command line
+# The `pamor` command-line program: one file per command.
+add_executable(pamor
+  pamor/main.cpp
+  pamor/cmd_fk.cpp
+  pamor/cmd_features.cpp
+  pamor/cmd_label.cpp)
+target_link_libraries(pamor PRIVATE pamor::core)
+pamor_target_warnings(pamor)
+install(TARGETS pamor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,19 +1,9 @@
 # pamor::mujoco: the G1 in MuJoCo (kinematic replay; simulation and rendering build on it).
-find_package(mujoco QUIET)
+include(PamorFindMujoco)
 if(NOT mujoco_FOUND)
   message(STATUS "pamor: plugin 'mujoco' skipped: MuJoCo not found (apt-get install libmujoco-dev)")
   return()
 endif()
-# Debian's mujoco target names /usr/include/libqhull_r/, which only libqhull-dev provides and which
-# MuJoCo's public headers do not need: keep only the include folders that exist.
-get_target_property(_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-set(_mj_inc_existing "")
-foreach(dir IN LISTS _mj_inc)
-  if(EXISTS "${dir}")
-    list(APPEND _mj_inc_existing "${dir}")
-  endif()
-endforeach()
-set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_mj_inc_existing}")
 
 add_library(pamor_mujoco src/kinematic_model.cpp)
 add_library(pamor::mujoco ALIAS pamor_mujoco)
@@ -24,6 +14,8 @@ target_include_directories(pamor_mujoco PUBLIC
 target_link_libraries(pamor_mujoco PUBLIC pamor::core mujoco::mujoco)
 pamor_target_warnings(pamor_mujoco)
 install(DIRECTORY include/pamor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS pamor_mujoco EXPORT pamorMujocoTargets)
+install(EXPORT pamorMujocoTargets NAMESPACE pamor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
 
 list(APPEND PAMOR_ENABLED_PLUGINS mujoco)
 set(PAMOR_ENABLED_PLUGINS "${PAMOR_ENABLED_PLUGINS}" PARENT_SCOPE)

@@ -1,0 +1,6 @@
+if(TARGET pamor)
+  pamor_add_test(test_cli test_cli.cpp)
+  target_compile_definitions(test_cli PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>")
+  target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
+  add_dependencies(test_cli pamor)
+endif()

@@ -1,0 +1,178 @@
+// The pamor command line as other tools use it: exact output shapes, and clean failures.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+#include "pamor/io/json.hpp"
+#include "pamor/io/numeric_csv.hpp"
+#include "pamor/motion/motion_csv.hpp"
+#include "test_util.hpp"
+
+namespace {
+
+using pamor::test::exists;
+using pamor::test::fixture;
+using pamor::test::TempDir;
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result pamor_cli(const std::string& args) {
+  const std::string cmd = std::string(PAMOR_EXE) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+const std::string kClip = fixture("B_HandsUp.csv");  // 442 frames at 60 fps -> 148 frames at 20 Hz
+
+TEST(Cli, EveryCommandHasHelp) {
+  for (const char* c : {"fk", "features", "label", "stats"}) {
+    const Result r = pamor_cli(std::string(c) + " --help");
+    EXPECT_EQ(r.status, 0) << c;
+    EXPECT_NE(r.output.find(std::string("pamor ") + c), std::string::npos) << r.output;
+  }
+  EXPECT_EQ(pamor_cli("--help").status, 0);
+  EXPECT_EQ(pamor_cli("frobnicate").status, 2);
+}
+
+TEST(Cli, FkWritesFourteenKeypointsPerInputFrame) {
+  TempDir dir;
+  const Result r = pamor_cli("fk --in " + kClip + " --fps 60 --out " + dir.file("k.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto k = pamor::read_numeric_csv(dir.file("k.csv"), 42, pamor::CsvHeader::kRequired);
+  ASSERT_EQ(k.rows(), 442u);
+  EXPECT_EQ(k.header[0], "pelvis_x");
+  EXPECT_EQ(k.header[41], "right_wrist_z");
+  // The pelvis keypoint is the root position of the input.
+  const auto in = pamor::read_numeric_csv(kClip, 36, pamor::CsvHeader::kNone);
+  for (std::size_t t = 0; t < k.rows(); ++t)
+    for (int c = 0; c < 3; ++c) EXPECT_NEAR(k.row(t)[c], in.row(t)[c], 1e-12);
+}
+
+TEST(Cli, FeaturesAtTwentyHertzAndBack) {
+  TempDir dir;
+  ASSERT_EQ(pamor_cli("features --in " + kClip + " --fps 60 --out " + dir.file("x.csv")).status, 0);
+  const auto x = pamor::read_numeric_csv(dir.file("x.csv"), 69, pamor::CsvHeader::kRequired);
+  ASSERT_EQ(x.rows(), 147u);  // 148 frames at 20 Hz give 147 feature frames
+  EXPECT_EQ(x.header[10], "root_height");
+  EXPECT_EQ(x.header[11], "q_left_hip_pitch");
+  const auto in = pamor::read_numeric_csv(kClip, 36, pamor::CsvHeader::kNone);
+  // Feature frame k is 20 Hz frame k+1 = input frame 3(k+1): its joint angles and height.
+  for (std::size_t k = 0; k < x.rows(); ++k) {
+    EXPECT_NEAR(x.row(k)[10], in.row(3 * (k + 1))[2], 1e-12);
+    EXPECT_NEAR(x.row(k)[11 + 28], in.row(3 * (k + 1))[7 + 28], 1e-12);
+  }
+  const Result r = pamor_cli("features --decode --in " + dir.file("x.csv") + " --out " + dir.file("m.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const pamor::Motion m = pamor::read_motion_csv(dir.file("m.csv"), 20);
+  ASSERT_EQ(m.frames.size(), 147u);
+  for (std::size_t k = 0; k < m.frames.size(); ++k) {
+    EXPECT_NEAR(m.frames[k].root_pos.z(), in.row(3 * (k + 1))[2], 1e-9);
+    EXPECT_NEAR(m.frames[k].q[3], in.row(3 * (k + 1))[7 + 3], 1e-9);
+  }
+}
+
+TEST(Cli, LabelAndStats) {
+  TempDir dir;
+  Result r = pamor_cli("stats --fps 60 --out " + dir.file("s.json") + " " + kClip + " " + fixture("M_ShortMove14.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream sf(dir.file("s.json"));
+  std::stringstream text;
+  text << sf.rdbuf();
+  const pamor::json::Value s = pamor::json::parse(text.str(), "s.json");
+  for (const char* key : {"s", "bz", "theta", "speed", "accel"}) {
+    EXPECT_TRUE(s.at("mean").at(key).is_number()) << key;
+    EXPECT_GT(s.at("std").at(key).as_number(), 0.0) << key;
+  }
+  ASSERT_EQ(s.at("q_v").as_array().size(), 2u);
+  EXPECT_LT(s.at("q_a").as_array()[0].as_number(), s.at("q_a").as_array()[1].as_number());
+
+  // The mean root height over both clips' labelled frames (20 Hz frames 2.., input rows 6, 9, ...),
+  // computed here from the raw CSVs.
+  double sum = 0;
+  std::size_t n = 0;
+  for (const std::string& clip : {kClip, fixture("M_ShortMove14.csv")}) {
+    const auto in = pamor::read_numeric_csv(clip, 36, pamor::CsvHeader::kNone);
+    for (std::size_t row = 6; row < in.rows(); row += 3, ++n) sum += in.row(row)[2];
+  }
+  EXPECT_NEAR(s.at("mean").at("bz").as_number(), sum / double(n), 1e-9);
+
+  r = pamor_cli("label --in " + kClip + " --fps 60 --stats " + dir.file("s.json") + " --out " + dir.file("l.csv") +
+                " --primitives " + dir.file("p.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto l = pamor::read_numeric_csv(dir.file("l.csv"), 8, pamor::CsvHeader::kRequired);
+  ASSERT_EQ(l.rows(), 146u);
+  EXPECT_EQ(l.header, (std::vector<std::string>{"frame", "s", "bz", "theta", "speed", "accel", "v", "a"}));
+  EXPECT_EQ(l.row(0)[0], 2.0);
+  EXPECT_EQ(l.row(145)[0], 147.0);
+  for (std::size_t t = 0; t < l.rows(); ++t) {
+    EXPECT_NEAR(l.row(t)[2], pamor::read_numeric_csv(kClip, 36, pamor::CsvHeader::kNone).row(3 * (t + 2))[2], 1e-12);
+    EXPECT_GE(l.row(t)[6], -1.0);
+    EXPECT_LE(l.row(t)[6], 1.0);
+    EXPECT_GE(l.row(t)[7], -1.0);
+    EXPECT_LE(l.row(t)[7], 1.0);
+  }
+  const auto p = pamor::read_numeric_csv(dir.file("p.csv"), 0, pamor::CsvHeader::kRequired);
+  EXPECT_EQ(p.rows(), 146u / 8u);
+  EXPECT_EQ(p.header.back(), "a");
+
+  // Without stats: cues only.
+  ASSERT_EQ(pamor_cli("label --in " + kClip + " --fps 60 --out " + dir.file("l2.csv")).status, 0);
+  EXPECT_EQ(pamor::read_numeric_csv(dir.file("l2.csv"), 0, pamor::CsvHeader::kRequired).cols, 6u);
+}
+
+// Bad input: non-zero exit, one message naming the file (and line), and no output file left.
+TEST(Cli, BadInputFailsCleanly) {
+  TempDir dir;
+  const std::string out = dir.file("out.csv");
+  std::string good_row;
+  for (int c = 0; c < 36; ++c) good_row += (c ? "," : "") + std::string(c == 6 ? "1" : "0.1");
+  const std::string short_row = good_row.substr(0, good_row.rfind(','));
+  const std::string nan_row = "nan" + good_row.substr(3);
+  struct Case {
+    std::string args;
+    int status;
+    std::string message;
+  };
+  const std::string cols = dir.write("cols.csv", good_row + "\n" + short_row + "\n");
+  const std::string nan = dir.write("nan.csv", good_row + "\n" + good_row + "\n" + nan_row + "\n");
+  const std::string tiny = dir.write("tiny.csv", good_row + "\n" + good_row + "\n" + good_row + "\n");
+  const std::string empty = dir.write("empty.csv", "");
+  const std::string bad_stats = dir.write("bad.json", "{\"mean\": {\"s\": 1}}");
+  const std::vector<Case> cases = {
+      {"fk --in " + dir.file("missing.csv") + " --fps 60 --out " + out, 1, "missing.csv: cannot open"},
+      {"fk --in " + cols + " --fps 60 --out " + out, 1, "cols.csv:2: expected 36 columns, found 35"},
+      {"features --in " + nan + " --fps 60 --out " + out, 1, "nan.csv:3: column 1: 'nan' is not a finite number"},
+      {"label --in " + kClip + " --fps 0 --out " + out, 2, "--fps must be positive"},
+      {"label --in " + kClip + " --fps -20 --out " + out, 2, "--fps must be positive"},
+      {"label --in " + kClip + " --fps abc --out " + out, 2, "--fps must be a number"},
+      {"label --in " + kClip + " --fps inf --out " + out, 2, "--fps must be a number"},
+      {"label --in " + tiny + " --fps 60 --out " + out, 1, "tiny.csv: too short"},
+      {"label --in " + empty + " --fps 60 --out " + out, 1, "empty.csv: too short"},
+      {"label --in " + kClip + " --fps 60 --stats " + bad_stats + " --out " + out, 1, "bad.json"},
+      {"features --decode --in " + kClip + " --out " + out, 1, "B_HandsUp.csv:1: header has 36 columns, expected 69"},
+      {"fk --in " + kClip + " --fps 60", 2, "missing --out"},
+      {"fk --in " + kClip + " --fps 60 --out " + out + " --bogus 1", 2, "unknown option --bogus"},
+      {"stats --fps 60 --out " + out, 2, "give at least one motion CSV"},
+      {"fk --in " + kClip + " --fps 60 --out " + dir.file("no/such/dir/k.csv"), 1, "cannot open for writing"},
+  };
+  for (const Case& c : cases) {
+    const Result r = pamor_cli(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(exists(out)) << c.args;
+    EXPECT_FALSE(exists(out + ".partial")) << c.args;
+  }
+}
+
+}  // namespace

@@ -1,0 +1,12 @@
+#pragma once
+
+namespace pamor::cli {
+
+// Each command gets the arguments after its name and returns the exit status. Errors are thrown
+// (pamor::Error for bad data, UsageError for bad arguments) and reported by main().
+int cmd_fk(int argc, char** argv);
+int cmd_features(int argc, char** argv);
+int cmd_label(int argc, char** argv);
+int cmd_stats(int argc, char** argv);
+
+}  // namespace pamor::cli
