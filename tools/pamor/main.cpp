@@ -15,19 +15,35 @@ struct Command {
   int (*run)(int, char**);
   const char* usage;
   const char* summary;
+  const char* details;
 };
 
 const Command kCommands[] = {
     {"fk", pamor::cli::cmd_fk, "pamor fk --in M.csv --fps F --out K.csv",
-     "forward kinematics: the 14 keypoints (42 columns, world frame) of every frame"},
+     "forward kinematics: the 14 keypoints (42 columns, world frame) of every frame",
+     "  --in M.csv   motion CSV: 36 columns, no header (root xyz, quaternion xyzw, 29 joint angles)\n"
+     "  --fps F      its frame rate (the CSV carries none)\n"
+     "  --out K.csv  a header line, then one row per input frame: x,y,z of pelvis, chest, left/right hip,\n"
+     "               knee, ankle, shoulder, elbow, wrist (metres, world frame)\n"},
     {"features", pamor::cli::cmd_features,
      "pamor features --in M.csv --fps F --out X.csv | pamor features --decode --in X.csv --out M.csv",
-     "69-d motion features at 20 Hz (and back to a 20 Hz motion CSV)"},
+     "69-d motion features at 20 Hz (and back to a 20 Hz motion CSV)",
+     "  --in M.csv --fps F   the motion is resampled to 20 Hz first\n"
+     "  --out X.csv          a header line, then N-1 rows of 69 features for N frames at 20 Hz\n"
+     "  --decode             read a feature CSV instead and write a 20 Hz motion CSV; the decoded clip\n"
+     "                       starts at the origin facing +x (yaw and x, y are integrated from the deltas)\n"},
     {"label", pamor::cli::cmd_label,
      "pamor label --in M.csv --fps F [--stats S.json] --out L.csv [--primitives P.csv]",
-     "per-frame affect cues at 20 Hz (and valence/arousal with corpus statistics)"},
+     "per-frame affect cues at 20 Hz (and valence/arousal with corpus statistics)",
+     "  --in M.csv --fps F   the motion is resampled to 20 Hz first\n"
+     "  --stats S.json       corpus statistics from 'pamor stats': adds the v, a columns in [-1, 1]\n"
+     "  --out L.csv          frame,s,bz,theta,speed,accel[,v,a], one row per 20 Hz frame from frame 2\n"
+     "  --primitives P.csv   primitive,first_frame,<cue means>[,v,a]: windows of 2 history + 8 future\n"
+     "                       frames, stride 8; each value is the mean over the 8 future frames\n"},
     {"stats", pamor::cli::cmd_stats, "pamor stats --fps F --out S.json M1.csv [M2.csv ...]",
-     "cue statistics of a set of clips, as JSON"},
+     "cue statistics of a set of clips, as JSON",
+     "  --fps F      the rate of every listed clip; each is resampled to 20 Hz first\n"
+     "  --out S.json {\"mean\":{\"s\",\"bz\",\"theta\",\"speed\",\"accel\"},\"std\":{...},\"q_v\":[q10,q90],\"q_a\":[q10,q90]}\n"},
 };
 
 void print_overview() {
@@ -48,7 +64,7 @@ int main(int argc, char** argv) {
     try {
       for (int i = 2; i < argc; ++i)
         if (!std::strcmp(argv[i], "--help") || !std::strcmp(argv[i], "-h")) {
-          std::printf("%s\n  %s\n", c.usage, c.summary);
+          std::printf("usage: %s\n\n%s\n\n%s", c.usage, c.summary, c.details);
           return 0;
         }
       return c.run(argc - 2, argv + 2);

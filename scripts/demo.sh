@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# The Quick start's first command: builds `pamor` and runs it on a shipped G1 clip —
+# forward kinematics, 20 Hz features, corpus statistics and the valence/arousal labels of every
+# 400 ms primitive. Outputs land in out/.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+scripts/setup-debian.sh build
+cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
+cmake --build build -j"$(nproc)" --target pamor
+pamor=build/tools/pamor
+clips=assets/motions/g1-moves
+mkdir -p out
+
+$pamor fk --in $clips/B_HandsUp.csv --fps 60 --out out/B_HandsUp.keypoints.csv
+$pamor features --in $clips/B_HandsUp.csv --fps 60 --out out/B_HandsUp.features.csv
+$pamor stats --fps 60 --out out/stats.json $clips/B_HandsUp.csv $clips/M_ShortMove14.csv
+$pamor label --in $clips/B_HandsUp.csv --fps 60 --stats out/stats.json \
+  --out out/B_HandsUp.labels.csv --primitives out/B_HandsUp.primitives.csv
+
+echo
+echo "B_HandsUp: valence and arousal of each 400 ms primitive (statistics of the two shipped clips)"
+awk -F, 'NR==1 { printf "%9s %7s %7s %7s %7s\n", "primitive", "from_s", "s_m", "v", "a"; next }
+         { printf "%9d %7.1f %7.3f %+7.2f %+7.2f\n", $1, ($2 + 2) / 20, $3, $(NF-1), $NF }' out/B_HandsUp.primitives.csv
+echo
+echo "wrote out/B_HandsUp.{keypoints,features,labels,primitives}.csv and out/stats.json"

@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages PAMoR needs, skipping any already present. Runs apt-get as root,
+# or through sudo. Usage: scripts/setup-debian.sh [build] [mujoco] [python] [all]   (default: all)
+set -euo pipefail
+
+declare -A GROUP=(
+  [build]="cmake ninja-build g++ libeigen3-dev libxsimd-dev libgtest-dev libgmock-dev"
+  [mujoco]="libmujoco-dev"
+  [python]="python3-numpy python3-torch libopenblas0-openmp"
+)
+groups=("$@")
+[ ${#groups[@]} -eq 0 ] && groups=(all)
+[ "${groups[0]}" = all ] && groups=(build mujoco python)
+
+wanted=()
+for g in "${groups[@]}"; do
+  [ -n "${GROUP[$g]+x}" ] || { echo "setup-debian: unknown group '$g' (build, mujoco, python, all)" >&2; exit 2; }
+  for pkg in ${GROUP[$g]}; do
+    dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || wanted+=("$pkg")
+  done
+done
+[ ${#wanted[@]} -eq 0 ] && exit 0
+
+if [ "$(id -u)" -eq 0 ]; then SUDO=(); elif command -v sudo >/dev/null; then SUDO=(sudo); else
+  echo "setup-debian: need root or sudo to install: ${wanted[*]}" >&2; exit 1
+fi
+echo "setup-debian: installing ${wanted[*]}"
+export DEBIAN_FRONTEND=noninteractive
+"${SUDO[@]}" apt-get update -qq
+"${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${wanted[@]}" >/dev/null
