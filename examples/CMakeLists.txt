@@ -1,1 +1,10 @@
-
+# Minimal programs to copy as templates. Each is built and run as a test, so none can rot.
+foreach(example forward_kinematics label_clip)
+  add_executable(example_${example} ${example}.cpp)
+  target_link_libraries(example_${example} PRIVATE pamor::core)
+  pamor_target_warnings(example_${example})
+endforeach()
+add_test(NAME example_forward_kinematics COMMAND example_forward_kinematics)
+set_tests_properties(example_forward_kinematics PROPERTIES PASS_REGULAR_EXPRESSION "left wrist")
+add_test(NAME example_label_clip COMMAND example_label_clip ${PAMOR_ASSETS_DIR}/motions/g1-moves/B_HandsUp.csv 60)
+set_tests_properties(example_label_clip PROPERTIES PASS_REGULAR_EXPRESSION "primitive 0 ")
