@@ -1,1 +1,10 @@
-message(STATUS "pamor: plugin 'lcm' not built yet")
+# pamor::lcm: LCM transport for generated motion (planned). Needs liblcm-dev (pkg-config `lcm`).
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(LCM QUIET lcm)
+endif()
+if(NOT LCM_FOUND)
+  message(STATUS "pamor: plugin 'lcm' skipped: LCM not found (apt-get install liblcm-dev)")
+  return()
+endif()
+message(STATUS "pamor: plugin 'lcm': LCM ${LCM_VERSION} found, but the transport is not implemented yet; nothing to build")
