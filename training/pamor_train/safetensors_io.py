@@ -14,7 +14,7 @@ from __future__ import annotations
 import json
 import os
 import struct
-import tempfile
+import uuid
 from typing import Any, Dict, Mapping, Tuple
 
 import numpy as np
@@ -73,14 +73,15 @@ def _to_numpy(name: str, value: Any) -> Tuple[str, np.ndarray]:
         t = value.detach().cpu().contiguous()
         if t.dtype == torch.bfloat16:
             bits = t.view(torch.int16).numpy().view(np.uint16)
-            return "BF16", np.ascontiguousarray(bits)
+            return "BF16", bits.astype(np.uint16, order="C", copy=False)
         value = t.numpy()
     arr = np.asarray(value)
     key = arr.dtype if arr.dtype.byteorder == "|" else arr.dtype.newbyteorder("<")
     tag = _NUMPY_TO_TAG.get(key)
     if tag is None:
         raise SafetensorsError(f"tensor '{name}': unsupported dtype {arr.dtype}")
-    return tag, np.ascontiguousarray(arr, dtype=_DTYPES[tag][0])
+    # astype keeps 0-d arrays 0-d (np.ascontiguousarray would make them 1-d).
+    return tag, arr.astype(_DTYPES[tag][0], order="C", copy=False)
 
 
 def save(path: str, tensors: Mapping[str, Any], metadata: Mapping[str, str] | None = None) -> None:
@@ -115,8 +116,9 @@ def save(path: str, tensors: Mapping[str, Any], metadata: Mapping[str, str] | No
     padded = -(8 + len(header_bytes)) % HEADER_ALIGN
     header_bytes += b" " * padded
 
-    folder = os.path.dirname(os.path.abspath(path))
-    fd, tmp = tempfile.mkstemp(prefix=".tmp-", suffix=".safetensors", dir=folder)
+    # A unique sibling temp file, created with the umask's permissions (mkstemp would force 0600).
+    tmp = f"{path}.tmp-{os.getpid()}-{uuid.uuid4().hex[:8]}"
+    fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
     try:
         with os.fdopen(fd, "wb") as f:
             f.write(struct.pack("<Q", len(header_bytes)))

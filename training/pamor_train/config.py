@@ -1,0 +1,143 @@
+"""Architecture configs and the `small` / `paper` presets (DESIGN 2.6).
+
+Each component's config is what goes, as JSON, into the `config` metadata entry of its
+safetensors file, so a loader (Python or C++) rebuilds the network from the file alone.
+"""
+from __future__ import annotations
+
+import dataclasses
+import json
+from dataclasses import dataclass, field
+from typing import Any, Dict, Tuple, Type, TypeVar
+
+NUM_FEATURES = 69
+LATENT_DIM = 128
+HISTORY = 2
+FUTURE = 8
+FPS = 20
+TEXT_EMBED_DIM = 512
+CLIP_VOCAB = 49408
+
+PRIOR_CONDITIONS = ("text", "valence", "arousal")
+
+C = TypeVar("C")
+
+
+@dataclass
+class MVAEConfig:
+    d_model: int
+    ff: int
+    heads: int
+    layers: int  # encoder and decoder each
+    latent: int = LATENT_DIM
+    features: int = NUM_FEATURES
+    history: int = HISTORY
+    future: int = FUTURE
+    dropout: float = 0.1  # training only; inference runs in eval mode
+
+
+@dataclass
+class PriorConfig:
+    d_model: int
+    ff: int
+    heads: int
+    layers: int
+    condition: str = "text"  # text | valence | arousal
+    latent: int = LATENT_DIM
+    features: int = NUM_FEATURES
+    history: int = HISTORY
+    steps: int = 100  # training diffusion steps T: the step embedding sees 0..T-1
+    dropout: float = 0.1
+
+    @property
+    def cond_dim(self) -> int:
+        return TEXT_EMBED_DIM if self.condition == "text" else 1
+
+    def __post_init__(self) -> None:
+        if self.condition not in PRIOR_CONDITIONS:
+            raise ValueError(f"prior condition must be one of {PRIOR_CONDITIONS}, got {self.condition!r}")
+
+
+@dataclass
+class TextEncoderConfig:
+    width: int
+    heads: int
+    layers: int
+    context: int = 77
+    vocab: int = CLIP_VOCAB
+    embed_dim: int = TEXT_EMBED_DIM
+
+
+@dataclass
+class DiffusionConfig:
+    steps: int = 100  # T
+    sample_steps: int = 10  # respaced steps {0, 11, ..., 99}
+    cosine_s: float = 0.008
+    max_beta: float = 0.999
+    guidance: Tuple[float, float, float] = (5.0, 2.0, 2.0)  # lambda text, valence, arousal
+
+
+@dataclass
+class ModelConfig:
+    preset: str
+    mvae: MVAEConfig
+    prior: PriorConfig  # shared architecture; `condition` is set per prior
+    text_encoder: TextEncoderConfig
+    diffusion: DiffusionConfig = field(default_factory=DiffusionConfig)
+
+    def prior_config(self, condition: str) -> PriorConfig:
+        return dataclasses.replace(self.prior, condition=condition)
+
+
+def preset(name: str) -> ModelConfig:
+    if name == "small":
+        return ModelConfig(
+            preset="small",
+            mvae=MVAEConfig(d_model=256, ff=512, heads=4, layers=5),
+            prior=PriorConfig(d_model=256, ff=512, heads=4, layers=4),
+            # The project's own small encoder (same architecture as CLIP's text tower).
+            text_encoder=TextEncoderConfig(width=256, heads=4, layers=4),
+        )
+    if name == "tiny":
+        # Not a product size: small enough for committed parity-test vectors.
+        return ModelConfig(
+            preset="tiny",
+            mvae=MVAEConfig(d_model=64, ff=128, heads=4, layers=2),
+            prior=PriorConfig(d_model=64, ff=128, heads=4, layers=2),
+            text_encoder=TextEncoderConfig(width=64, heads=4, layers=2),
+        )
+    if name == "paper":
+        return ModelConfig(
+            preset="paper",
+            mvae=MVAEConfig(d_model=512, ff=1024, heads=4, layers=9),
+            prior=PriorConfig(d_model=512, ff=1024, heads=4, layers=8),
+            # Real CLIP ViT-B/32 text tower.
+            text_encoder=TextEncoderConfig(width=512, heads=8, layers=12),
+        )
+    raise ValueError(f"unknown preset {name!r} (expected 'small', 'paper' or 'tiny')")
+
+
+def to_dict(cfg: Any) -> Dict[str, Any]:
+    d = dataclasses.asdict(cfg)
+    if isinstance(cfg, PriorConfig):
+        d["cond_dim"] = cfg.cond_dim  # derived, written for readers that want it spelled out
+    return d
+
+
+def to_json(cfg: Any) -> str:
+    return json.dumps(to_dict(cfg), sort_keys=True, separators=(",", ":"))
+
+
+def from_dict(cls: Type[C], d: Dict[str, Any]) -> C:
+    names = {f.name for f in dataclasses.fields(cls)}
+    unknown = set(d) - names - {"cond_dim"}
+    if unknown:
+        raise ValueError(f"{cls.__name__}: unknown config fields {sorted(unknown)}")
+    kwargs = {k: v for k, v in d.items() if k in names}
+    if cls is DiffusionConfig and "guidance" in kwargs:
+        kwargs["guidance"] = tuple(kwargs["guidance"])
+    return cls(**kwargs)
+
+
+def from_json(cls: Type[C], text: str) -> C:
+    return from_dict(cls, json.loads(text))
