@@ -4,6 +4,7 @@ import os
 import struct
 import tempfile
 import unittest
+from pathlib import Path
 
 import numpy as np
 import torch
@@ -47,7 +48,7 @@ class SafetensorsTest(unittest.TestCase):
 
     def test_header_layout(self):
         st.save(self.path, self.tensors, self.meta)
-        raw = open(self.path, "rb").read()
+        raw = Path(self.path).read_bytes()
         (n,) = struct.unpack("<Q", raw[:8])
         self.assertEqual((8 + n) % 64, 0)
         text = raw[8:8 + n].decode("utf-8")
@@ -103,7 +104,7 @@ class SafetensorsTest(unittest.TestCase):
         with self.assertRaisesRegex(st.SafetensorsError, "t.safetensors"):
             st.load(self.path)
         st.save(self.path, self.tensors, self.meta)
-        raw = open(self.path, "rb").read()
+        raw = Path(self.path).read_bytes()
         with open(self.path, "wb") as f:
             f.write(raw[:-4])  # truncated data section
         with self.assertRaisesRegex(st.SafetensorsError, "t.safetensors.*exceed"):
