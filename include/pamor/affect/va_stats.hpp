@@ -7,6 +7,7 @@
 //  - std is the population standard deviation (ddof 0), floored at kStdFloor, so the z-score of a
 //    cue that never varies is 0 rather than NaN; z_score() floors again for stats read from a file.
 //  - percentiles interpolate linearly between order statistics (numpy's default, percentile.hpp).
+//  - q90 - q10 is floored at kRangeFloor when labelling (va_labeller.hpp), for the same reason.
 #pragma once
 
 #include <algorithm>
