@@ -57,8 +57,25 @@ def _is_number(ch: str) -> bool:
     return unicodedata.category(ch).startswith("N")
 
 
+CLIP_PATTERN = r"""<\|startoftext\|>|<\|endoftext\|>|'s|'t|'re|'ve|'m|'ll|'d|[\p{L}]+|[\p{N}]|[^\s\p{L}\p{N}]+"""
+
+try:  # the `regex` module has \p{..}; the scanner below is the fallback and is tested against it
+    import regex as _regex
+
+    _CLIP_RE = _regex.compile(CLIP_PATTERN, _regex.IGNORECASE)
+except ImportError:  # pragma: no cover - depends on the machine
+    _CLIP_RE = None
+
+
 def pre_tokenize(text: str) -> List[str]:
     """Splits cleaned text into CLIP's pre-tokens (what its regex.findall returns)."""
+    if _CLIP_RE is not None:
+        return _CLIP_RE.findall(text)
+    return scan_pre_tokens(text)
+
+
+def scan_pre_tokens(text: str) -> List[str]:
+    """CLIP's pre-tokenisation without the `regex` module: the same alternation, tried in order."""
     out: List[str] = []
     i, n = 0, len(text)
     while i < n:

@@ -2,6 +2,8 @@
 import json
 import os
 import struct
+import subprocess
+import sys
 import tempfile
 import unittest
 from pathlib import Path
@@ -97,6 +99,11 @@ class SafetensorsTest(unittest.TestCase):
         out, _ = st.load(self.path)
         self.assertEqual(out["a"].tolist(), [0.0, 0.0])
         self.assertEqual(os.listdir(self.dir.name), ["t.safetensors"])  # no temp files left
+
+    def test_imports_without_torch(self):
+        code = "import sys; import pamor_train.safetensors_io; sys.exit(int('torch' in sys.modules))"
+        training = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        self.assertEqual(subprocess.run([sys.executable, "-c", code], cwd=training, timeout=60).returncode, 0)
 
     def test_bad_files_name_the_file(self):
         with open(self.path, "wb") as f:

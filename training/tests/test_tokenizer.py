@@ -2,7 +2,12 @@
 import gzip
 import unittest
 
-from pamor_train.tokenizer import DEFAULT_VOCAB, ClipTokenizer, pre_tokenize
+from pamor_train.tokenizer import CLIP_PATTERN, DEFAULT_VOCAB, ClipTokenizer, clean_text, pre_tokenize, scan_pre_tokens
+
+try:
+    import regex
+except ImportError:
+    regex = None
 
 
 def merge_id(symbol: str) -> int:
@@ -44,7 +49,7 @@ class TokenizerTest(unittest.TestCase):
         # Contractions split off, digits one by one, punctuation runs kept together.
         self.assertEqual(pre_tokenize("don't stop!! 42"), ["don", "'t", "stop", "!!", "4", "2"])
         self.assertEqual(pre_tokenize("it's"), ["it", "'s"])
-        self.assertEqual(pre_tokenize("café x²"), ["café", "x", "²"])  # letters by Unicode category
+        self.assertEqual(scan_pre_tokens("café x²"), ["café", "x", "²"])  # letters by Unicode category
         self.assertEqual(self.tok.decode(self.tok.encode("walk forward, then turn!")), "walk forward , then turn !")
         # Non-ASCII goes through bytes and comes back.
         self.assertEqual(self.tok.decode(self.tok.encode("naïve café")), "naïve café")
@@ -56,6 +61,16 @@ class TokenizerTest(unittest.TestCase):
         self.assertTrue((ids[0, 3:] == 0).all())
         self.assertEqual(ids[1, -1], 49407)  # cut text still ends in EOT, which is the highest id
         self.assertEqual(int(ids[1].argmax()), 15)
+
+    def test_fallback_scanner_matches_clip_regex(self):
+        samples = ["a photo of a cat", "don't stop!! 42", "it's", "café x² ⅷ", "<|startoftext|>hi<|endoftext|>",
+                   "!<|endoftext|>", "'sam 'lls ''", "wave_right-hand...now", "日本語 テキスト", "mix3d  up\u00a0space",
+                   "emoji 🙂👍 ok", "tab\tnew\nline", "x'y'z", "ÄÖÜ straße", "100%-sure?!"]
+        for s in samples:
+            t = clean_text(s)
+            self.assertEqual(scan_pre_tokens(t), pre_tokenize(t), s)
+            if regex is not None:
+                self.assertEqual(scan_pre_tokens(t), regex.findall(CLIP_PATTERN, t, regex.IGNORECASE), s)
 
     def test_missing_vocab_names_the_file(self):
         with self.assertRaisesRegex(FileNotFoundError, "no-such-vocab.txt.gz"):
