@@ -26,6 +26,7 @@ from .diffusion import default_schedule
 from .export import export_model, load_model, random_model
 from .features import encode, ypr_to_quat_xyzw
 from .generate import rollout
+from .kinematics import keypoints
 from .tokenizer import default_tokenizer
 
 PROMPTS = ("a photo of a cat", "wave right hand", "walk forward and turn left")
@@ -49,6 +50,17 @@ def standing_history(mvae, history: int = 2) -> torch.Tensor:
     return mvae.norm.normalize(feats.to(mvae.norm.mean.dtype))
 
 
+def feature_motion(n: int = 12) -> np.ndarray:
+    """A constructed 36-column clip: yaw crosses +-pi, the pelvis dips and rises so that the feet
+    go in and out of contact, and every joint moves."""
+    t = np.arange(n) / 20.0
+    yaw, pitch, roll = 2.9 + 2.0 * t, 0.1 * np.sin(4 * t), -0.08 * np.cos(3 * t)
+    pos = np.stack([0.3 * t, -0.1 * t, 0.793 + 0.06 * np.sin(6 * t)], axis=1)
+    quat = ypr_to_quat_xyzw(torch.tensor(yaw), torch.tensor(pitch), torch.tensor(roll)).numpy()
+    q = 0.05 * np.sin(0.9 * np.arange(29)[None] + 5.0 * t[:, None])
+    return np.concatenate([pos, quat, q], axis=1)
+
+
 def _np(x: torch.Tensor) -> np.ndarray:
     return x.detach().cpu().numpy()
 
@@ -62,6 +74,12 @@ def make_golden(bundle, seed: int = 1234) -> Dict[str, np.ndarray]:
     gen = torch.Generator().manual_seed(seed)
     randn = lambda *shape: torch.randn(*shape, generator=gen, dtype=torch.float64)
     out: Dict[str, np.ndarray] = {}
+
+    # Features and keypoints of a constructed clip (DESIGN 2.3, 2.4), at 20 fps.
+    rows = feature_motion()
+    out["features.motion"] = rows
+    out["features.keypoints"] = keypoints(rows[:, :3], rows[:, 3:7], rows[:, 7:])
+    out["features.encoded"] = encode(rows[:, :3], rows[:, 3:7], rows[:, 7:], 20.0)
 
     # Text encoder.
     ids = torch.from_numpy(default_tokenizer().tokenize(PROMPTS, cfg.text_encoder.context))

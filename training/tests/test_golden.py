@@ -41,6 +41,11 @@ class GoldenTest(unittest.TestCase):
         self.assertEqual(g["schedule.timesteps"].tolist(), list(range(0, 100, 11)))
         self.assertEqual(g["text.ids"][0, :7].tolist(), [49406, 320, 1125, 539, 320, 2368, 49407])
         self.assertTrue(np.array_equal(g["rollout.latent"], g["rollout.z"][:, 0]))
+        # The feature clip exercises both contact states of each foot and a yaw wrap.
+        f = g["features.encoded"]
+        self.assertEqual((g["features.motion"].shape, g["features.keypoints"].shape, f.shape), ((12, 36), (12, 14, 3), (11, 69)))
+        for col in (5, 6):
+            self.assertEqual(set(f[:, col].tolist()), {0.0, 1.0})
         # Conditions change between primitives.
         self.assertEqual(len(set(g["rollout.valence"].tolist())), 3)
 
