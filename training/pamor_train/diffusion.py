@@ -138,8 +138,6 @@ def sample(composer: Callable, conds, history, z_T, eps, schedule: RespacedSched
     never used: no noise at k = 0). Returns the clean latent in the scaled space.
     `record`, if given, gets lists 'z0_hat' and 'z' (after each step), both indexed by k.
     """
-    import torch
-
     dtype, dev = z_T.dtype, z_T.device
     K = len(schedule.timesteps)
     if record is not None:

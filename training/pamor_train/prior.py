@@ -68,7 +68,7 @@ class LatentPrior(nn.Module):
             c = self.cond_in(cond.to(dtype).reshape(b, -1))
             if uncond is not None:
                 c = torch.where(uncond.reshape(b, 1), null, c)
-        t = self.time_out(F.silu(self.time_in(timestep_embedding(step, d).to(dtype))))
+        t = self.time_out(F.silu(self.time_in(timestep_embedding(step.to(z_t.device), d).to(dtype))))
         tokens = torch.cat(
             [c[:, None], t[:, None], self.history_in(history), self.latent_in(z_t)[:, None]], dim=1
         ) + self.pos
