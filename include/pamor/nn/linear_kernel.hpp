@@ -1,0 +1,202 @@
+// The hot loop of the whole generator: y = x * W^T (+ bias) for a few rows of x against a big W.
+//
+//   linear_forward<Rows, In, Out>(weights, x, y)   x: Rows x In, y: Rows x Out, both row-major.
+//
+// At batch 1 a prior multiplies 10 rows (cond + uncond, 5 tokens each) by each weight matrix, so the
+// product is memory-bound: the kernel streams every row of W exactly once and accumulates all input
+// rows against it in registers (one xsimd accumulator per input row, 10 fit in any ISA's register
+// file). W stays in torch's layout [out, in] and in the precision it was stored in:
+//
+//   f32    used as is;
+//   bf16   the upper 16 bits of an fp32, widened by a 16-bit shift;
+//   i8     symmetric per-row quantisation: W[o][i] = row_scale[o] * q[o][i].
+//
+// Accumulation is always fp32. Narrow formats are widened without ISA-specific code: one 32-bit
+// lane holds 2 (bf16) or 4 (int8) consecutive weights, and shifting picks one of them for every
+// lane at once. The matching inputs are de-interleaved once per call into a stack buffer (at most
+// 64 KiB), so a lane's k-th weight meets the right input. The ISA is xsimd's compile-time default
+// (AVX-512 / AVX2 here, NEON on the Jetson); see cmake/PamorSimd.cmake.
+#pragma once
+
+#include <algorithm>
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+
+#include "pamor/nn/simd.hpp"
+
+PAMOR_SIMD_BEGIN
+namespace pamor::nn {
+
+enum class WeightFormat : std::uint8_t { f32, bf16, i8 };
+
+inline const char* weight_format_name(WeightFormat f) noexcept {
+  switch (f) {
+    case WeightFormat::f32: return "f32";
+    case WeightFormat::bf16: return "bf16";
+    case WeightFormat::i8: return "i8";
+  }
+  return "?";
+}
+
+/// A Linear layer's parameters as views into loaded memory (nothing is owned or copied).
+struct LinearWeights {
+  WeightFormat format = WeightFormat::f32;
+  const void* weight = nullptr;       ///< [out, in] row-major: float, uint16_t (bf16 bits) or int8_t
+  const float* row_scale = nullptr;   ///< [out], i8 only
+  const float* bias = nullptr;        ///< [out], or nullptr for no bias
+};
+
+namespace simd {
+
+using Batch = xsimd::batch<float>;
+inline constexpr std::size_t kLanes = Batch::size;
+/// Input rows accumulated together against one weight row: 10 = a prior's batch of 2 x 5 tokens.
+inline constexpr std::size_t kRowBlock = 10;
+/// Upper bound of the stack buffer for de-interleaved inputs (narrow formats only).
+inline constexpr std::size_t kPrepBytes = 64 * 1024;
+
+inline float bf16_to_float(std::uint16_t bits) noexcept {
+  const std::uint32_t wide = std::uint32_t(bits) << 16;
+  float f;
+  std::memcpy(&f, &wide, sizeof f);
+  return f;
+}
+
+/// How each storage format turns one chunk of kLanes * kPerLane weights into kPerLane float
+/// batches; batch p holds the weights at positions j * kPerLane + p of the chunk (j = lane).
+struct F32Format {
+  using Element = float;
+  static constexpr std::size_t kPerLane = 1;
+  static void widen(const float* w, Batch* out) noexcept { out[0] = Batch::load_unaligned(w); }
+  static float scalar(float w) noexcept { return w; }
+};
+
+struct Bf16Format {
+  using Element = std::uint16_t;
+  static constexpr std::size_t kPerLane = 2;
+  static void widen(const std::uint16_t* w, Batch* out) noexcept {
+    using U32 = xsimd::batch<std::uint32_t>;
+    // The weights are read as 32-bit words; vector loads are allowed to alias (intrinsics).
+    const U32 pair = U32::load_unaligned(reinterpret_cast<const std::uint32_t*>(w));
+    out[0] = xsimd::bitwise_cast<Batch>(pair << 16);                   // little end: element 2j
+    out[1] = xsimd::bitwise_cast<Batch>(pair & U32(0xFFFF0000u));      // big end: element 2j+1
+  }
+  static float scalar(std::uint16_t w) noexcept { return bf16_to_float(w); }
+};
+
+struct I8Format {
+  using Element = std::int8_t;
+  static constexpr std::size_t kPerLane = 4;
+  static void widen(const std::int8_t* w, Batch* out) noexcept {
+    using I32 = xsimd::batch<std::int32_t>;
+    const I32 quad = I32::load_unaligned(reinterpret_cast<const std::int32_t*>(w));
+    // Byte p moved to the top, then an arithmetic shift brings it back sign-extended.
+    out[0] = xsimd::batch_cast<float>((quad << 24) >> 24);
+    out[1] = xsimd::batch_cast<float>((quad << 16) >> 24);
+    out[2] = xsimd::batch_cast<float>((quad << 8) >> 24);
+    out[3] = xsimd::batch_cast<float>(quad >> 24);
+  }
+  static float scalar(std::int8_t w) noexcept { return float(w); }
+};
+
+/// Rows x In inputs rearranged so that, inside every full chunk, phase p of lane j sits at
+/// chunk + p * kLanes + j (the layout widen() produces for the weights). Tails stay as they are.
+template <class Format, std::size_t Rows, std::size_t In>
+inline void deinterleave_inputs(const float* x, float* out) noexcept {
+  constexpr std::size_t P = Format::kPerLane;
+  constexpr std::size_t kChunk = kLanes * P;
+  constexpr std::size_t kFull = In / kChunk * kChunk;
+  for (std::size_t r = 0; r < Rows; ++r) {
+    const float* src = x + r * In;
+    float* dst = out + r * In;
+    for (std::size_t c = 0; c < kFull; c += kChunk)
+      for (std::size_t j = 0; j < kLanes; ++j)
+        for (std::size_t p = 0; p < P; ++p) dst[c + p * kLanes + j] = src[c + j * P + p];
+    for (std::size_t i = kFull; i < In; ++i) dst[i] = src[i];
+  }
+}
+
+/// out[r] = <w_row, x_r> for R rows of prepared inputs (stride In), one pass over w_row.
+template <class Format, std::size_t R, std::size_t In>
+inline void dot_rows(const typename Format::Element* w_row, const float* xs, float* out) noexcept {
+  constexpr std::size_t P = Format::kPerLane;
+  constexpr std::size_t kChunk = kLanes * P;
+  constexpr std::size_t kFull = In / kChunk * kChunk;
+  Batch acc[R];
+  for (std::size_t r = 0; r < R; ++r) acc[r] = Batch(0.0f);
+  for (std::size_t c = 0; c < kFull; c += kChunk) {
+    Batch w[P];
+    Format::widen(w_row + c, w);
+    for (std::size_t p = 0; p < P; ++p)
+      for (std::size_t r = 0; r < R; ++r)
+        acc[r] = xsimd::fma(w[p], Batch::load_unaligned(xs + r * In + c + p * kLanes), acc[r]);
+  }
+  for (std::size_t r = 0; r < R; ++r) out[r] = xsimd::hadd(acc[r]);
+  for (std::size_t i = kFull; i < In; ++i) {
+    const float w = Format::scalar(w_row[i]);
+    for (std::size_t r = 0; r < R; ++r) out[r] += w * xs[r * In + i];
+  }
+}
+
+/// Group rows of prepared inputs: every weight row is read once per group and serves all of them.
+template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
+inline void linear_group(const LinearWeights& lw, const float* xs, float* y) noexcept {
+  using Element = typename Format::Element;
+  const Element* w = static_cast<const Element*>(lw.weight);
+  constexpr std::size_t kFullBlocks = Rows / kRowBlock;
+  constexpr std::size_t kRest = Rows % kRowBlock;
+  float dots[kRowBlock];
+  auto finish = [&](std::size_t o, std::size_t first, std::size_t count) {
+    const float scale = lw.row_scale ? lw.row_scale[o] : 1.0f;
+    const float b = lw.bias ? lw.bias[o] : 0.0f;
+    for (std::size_t r = 0; r < count; ++r) y[(first + r) * Out + o] = dots[r] * scale + b;
+  };
+  for (std::size_t o = 0; o < Out; ++o) {
+    const Element* w_row = w + o * In;
+    for (std::size_t blk = 0; blk < kFullBlocks; ++blk) {
+      dot_rows<Format, kRowBlock, In>(w_row, xs + blk * kRowBlock * In, dots);
+      finish(o, blk * kRowBlock, kRowBlock);
+    }
+    if constexpr (kRest > 0) {
+      dot_rows<Format, kRest, In>(w_row, xs + kFullBlocks * kRowBlock * In, dots);
+      finish(o, kFullBlocks * kRowBlock, kRest);
+    }
+  }
+}
+
+template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
+inline void linear_format(const LinearWeights& lw, const float* x, float* y) noexcept {
+  if constexpr (Format::kPerLane == 1) {
+    linear_group<Format, Rows, In, Out>(lw, x, y);
+  } else {
+    // As many rows per group as the 64 KiB buffer holds: W streams once while Rows x In fits.
+    constexpr std::size_t kGroup = std::max<std::size_t>(1, std::min(Rows, kPrepBytes / (In * sizeof(float))));
+    constexpr std::size_t kFullGroups = Rows / kGroup;
+    constexpr std::size_t kRest = Rows % kGroup;
+    alignas(64) float xs[kGroup * In];
+    for (std::size_t g = 0; g < kFullGroups; ++g) {
+      deinterleave_inputs<Format, kGroup, In>(x + g * kGroup * In, xs);
+      linear_group<Format, kGroup, In, Out>(lw, xs, y + g * kGroup * Out);
+    }
+    if constexpr (kRest > 0) {
+      deinterleave_inputs<Format, kRest, In>(x + kFullGroups * kGroup * In, xs);
+      linear_group<Format, kRest, In, Out>(lw, xs, y + kFullGroups * kGroup * Out);
+    }
+  }
+}
+
+}  // namespace simd
+
+/// y (Rows x Out) = x (Rows x In) * W^T + bias. x and y must not overlap.
+template <std::size_t Rows, std::size_t In, std::size_t Out>
+inline void linear_forward(const LinearWeights& w, const float* x, float* y) noexcept {
+  switch (w.format) {
+    case WeightFormat::f32: simd::linear_format<simd::F32Format, Rows, In, Out>(w, x, y); break;
+    case WeightFormat::bf16: simd::linear_format<simd::Bf16Format, Rows, In, Out>(w, x, y); break;
+    case WeightFormat::i8: simd::linear_format<simd::I8Format, Rows, In, Out>(w, x, y); break;
+  }
+}
+
+}  // namespace pamor::nn
+PAMOR_SIMD_END

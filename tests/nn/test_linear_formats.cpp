@@ -1,0 +1,151 @@
+// The Linear kernel in its three weight formats against a plain double-precision loop over the
+// same (rounded) weights: the bf16 and int8 files written by make_golden.py, and random matrices at
+// the paper's sizes (every row count the model uses, inputs with and without a scalar tail).
+#include <gtest/gtest.h>
+
+#include <cstdint>
+#include <cstring>
+#include <random>
+#include <vector>
+
+#include "golden.hpp"
+#include "pamor/nn/linear.hpp"
+#include "pamor/nn/load_weights.hpp"
+
+namespace {
+
+namespace nn = pamor::nn;
+using golden::relative_error;
+
+double bf16_value(std::uint16_t bits) {
+  const std::uint32_t wide = std::uint32_t(bits) << 16;
+  float f;
+  std::memcpy(&f, &wide, 4);
+  return double(f);
+}
+
+/// The weight the kernel is meant to use, decoded independently of the kernel.
+double weight_value(const nn::LinearWeights& w, std::size_t in, std::size_t o, std::size_t i) {
+  switch (w.format) {
+    case nn::WeightFormat::f32: return double(static_cast<const float*>(w.weight)[o * in + i]);
+    case nn::WeightFormat::bf16: return bf16_value(static_cast<const std::uint16_t*>(w.weight)[o * in + i]);
+    case nn::WeightFormat::i8: return double(w.row_scale[o]) * double(static_cast<const std::int8_t*>(w.weight)[o * in + i]);
+  }
+  return 0.0;
+}
+
+std::vector<double> reference(const nn::LinearWeights& w, const float* x, std::size_t rows, std::size_t in, std::size_t out) {
+  std::vector<double> y(rows * out);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t o = 0; o < out; ++o) {
+      double s = w.bias ? double(w.bias[o]) : 0.0;
+      for (std::size_t i = 0; i < in; ++i) s += weight_value(w, in, o, i) * double(x[r * in + i]);
+      y[r * out + o] = s;
+    }
+  return y;
+}
+
+template <std::size_t Rows, std::size_t In, std::size_t Out>
+void check_golden_formats(const pamor::io::SafeTensors& f, const std::string& tag) {
+  nn::FixedMatrix<Rows, In> x;
+  nn::FixedMatrix<Rows, Out> y;
+  golden::copy_tensor(f, tag + ".input", x.data(), x.kSize);
+  const float* torch_fp32 = golden::expect_floats(f, tag + ".output", y.kSize);
+  for (const char* format : {"bf16", "i8"}) {
+    const auto w = nn::linear_weights<In, Out>(f, tag + "." + format + ".weight", tag + ".bias");
+    ASSERT_EQ(w.format, std::string(format) == "bf16" ? nn::WeightFormat::bf16 : nn::WeightFormat::i8);
+    const nn::Linear<In, Out> linear(w);
+    linear(x, y);
+    const auto want = reference(w, x.data(), Rows, In, Out);
+    EXPECT_LE(relative_error(y.data(), want.data(), y.kSize), 1e-5) << tag << " " << format;
+    // The rounded weights really are what was used: torch's fp32 result is measurably different.
+    if (In > 1) {
+      EXPECT_GT(relative_error(y.data(), torch_fp32, y.kSize), 1e-4) << tag << " " << format;
+    }
+  }
+}
+
+TEST(LinearFormats, GoldenBf16AndInt8) {
+  const auto f = golden::open("linear.safetensors");
+  check_golden_formats<10, 69, 40>(f, "a");
+  check_golden_formats<11, 160, 24>(f, "b");
+  check_golden_formats<2, 1, 16>(f, "c");
+}
+
+/// Random weights in all three formats, all built from one fp32 draw.
+struct RandomLinear {
+  std::vector<float> w32, bias, scale;
+  std::vector<std::uint16_t> w16;
+  std::vector<std::int8_t> w8;
+
+  RandomLinear(std::size_t in, std::size_t out, std::uint32_t seed) {
+    std::mt19937 gen(seed);
+    std::normal_distribution<float> normal(0.0f, 1.0f / std::sqrt(float(in)));
+    w32.resize(in * out);
+    for (float& v : w32) v = normal(gen);
+    bias.resize(out);
+    for (float& v : bias) v = normal(gen);
+    w16.resize(w32.size());
+    for (std::size_t i = 0; i < w32.size(); ++i) {  // truncation: any bf16 pattern is a valid test
+      std::uint32_t bits;
+      std::memcpy(&bits, &w32[i], 4);
+      w16[i] = std::uint16_t(bits >> 16);
+    }
+    scale.resize(out);
+    w8.resize(w32.size());
+    for (std::size_t o = 0; o < out; ++o) {
+      float max_abs = 0.0f;
+      for (std::size_t i = 0; i < in; ++i) max_abs = std::max(max_abs, std::abs(w32[o * in + i]));
+      scale[o] = max_abs / 127.0f;
+      for (std::size_t i = 0; i < in; ++i) w8[o * in + i] = std::int8_t(std::lround(w32[o * in + i] / scale[o]));
+    }
+  }
+
+  nn::LinearWeights view(nn::WeightFormat f) const {
+    nn::LinearWeights w;
+    w.format = f;
+    w.bias = bias.data();
+    if (f == nn::WeightFormat::f32) w.weight = w32.data();
+    if (f == nn::WeightFormat::bf16) w.weight = w16.data();
+    if (f == nn::WeightFormat::i8) { w.weight = w8.data(); w.row_scale = scale.data(); }
+    return w;
+  }
+};
+
+template <std::size_t Rows, std::size_t In, std::size_t Out> void check_random(std::uint32_t seed) {
+  const RandomLinear lin(In, Out, seed);
+  std::vector<float> x(Rows * In), y(Rows * Out);
+  std::mt19937 gen(seed + 1);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (float& v : x) v = normal(gen);
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+    const auto w = lin.view(format);
+    std::fill(y.begin(), y.end(), 0.0f);
+    nn::Linear<In, Out>(w).template forward<Rows>(x.data(), y.data());
+    const auto want = reference(w, x.data(), Rows, In, Out);
+    EXPECT_LE(relative_error(y.data(), want.data(), y.size()), 1e-5)
+        << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
+  }
+}
+
+TEST(LinearFormats, PaperSizesAllRowCounts) {
+  check_random<10, 512, 1536>(1);  // a prior's in_proj at batch 2 x 5 tokens
+  check_random<10, 1024, 512>(2);  // linear2
+  check_random<11, 512, 1024>(3);  // the decoder's 11 tokens: a full block of 10 and one row
+  check_random<1, 512, 512>(4);    // the timestep MLP
+  check_random<2, 69, 512>(5);     // history frames: scalar tail in every format
+  check_random<1, 1, 512>(6);      // the scalar condition
+  check_random<4, 128, 512>(7);
+  check_random<77, 96, 40>(8);     // a CLIP-length sequence: several row groups
+}
+
+TEST(LinearFormats, ConstructionChecksThePointersItNeeds) {
+  nn::LinearWeights w;
+  EXPECT_THROW((nn::Linear<4, 4>(w, "x")), pamor::Error);
+  const float data[16] = {};
+  w.weight = data;
+  w.format = nn::WeightFormat::i8;
+  EXPECT_THROW((nn::Linear<4, 4>(w, "x")), pamor::Error);
+}
+
+}  // namespace
