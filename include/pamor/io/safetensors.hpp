@@ -4,7 +4,7 @@
 //   auto file = pamor::io::SafeTensors::load("mvae.safetensors");
 //   const float* w = file.tensor<float>("decoder.out.weight", {69, 512});   // dtype and shape checked
 //   auto any = file.tensor<float>("stats.mean");                            // TensorRef: data + shape
-//   file.names();  file.info(name);  file.metadata("config");  file.find_metadata("fps");
+//   file.names();  file.info(name);  file.bytes(name);  file.metadata("config");  file.find_metadata("fps");
 //
 // The file is untrusted input and is validated completely before anything is used: the length
 // (present, <= 64 MiB, inside the file), the header (JSON object; `__metadata__` maps strings to
@@ -156,6 +156,9 @@ class SafeTensors {
     if (it == tensors_.end()) throw Error(source_ + ": no tensor named '" + std::string(name) + "'");
     return it->second;
   }
+
+  /// The raw little-endian bytes of a tensor of any dtype (info(name) gives the size).
+  const unsigned char* bytes(std::string_view name) const { return data_.get() + info(name).begin; }
 
   /// Typed view of any shape; throws unless the tensor exists with T's dtype.
   template <class T> TensorRef<T> tensor(std::string_view name) const {
