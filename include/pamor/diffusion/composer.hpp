@@ -1,0 +1,113 @@
+// Composition of the three priors at every denoising step (DESIGN 2.7, paper eq. 5):
+//   ẑ0 = ẑ_text^u + Σ_i λ_i (ẑ_i^c − ẑ_i^u),   i ∈ {text, valence, arousal}
+// Each prior runs its conditional and unconditional halves as one batch of 2. A prior whose λ is 0
+// (or that the model does not have) is not evaluated; the text prior's unconditional half is the
+// base and always runs (at batch 1 when λ_text = 0).
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "pamor/diffusion/schedule.hpp"
+#include "pamor/model/prior.hpp"
+
+namespace pamor::diffusion {
+
+using model::kLatentDim;
+
+/// Guidance weights λ, settable at run time.
+struct Guidance {
+  float text = 5.0f;
+  float valence = 2.0f;
+  float arousal = 2.0f;
+};
+
+/// What the priors are conditioned on for one primitive.
+struct Conditions {
+  const float* text_embedding = nullptr;  ///< 512 floats (unit norm)
+  float valence = 0.0f;
+  float arousal = 0.0f;
+};
+
+/// Calls made at one step, for tests and the benchmark's byte count.
+struct StepCalls {
+  std::uint8_t text_batch = 0, valence_batch = 0, arousal_batch = 0;
+};
+
+template <class Motion> class Composer {
+ public:
+  using TextPrior = model::TextPrior<Motion>;
+  using ScalarPrior = model::ScalarPrior<Motion>;
+  struct Scratch {
+    model::PriorScratch<Motion, 2> pair;
+    model::PriorScratch<Motion, 1> single;
+    alignas(64) float out[2 * kLatentDim];
+  };
+
+  Composer() = default;
+  /// `valence` and `arousal` may be null (a model without that prior).
+  Composer(const TextPrior* text, const ScalarPrior* valence, const ScalarPrior* arousal) noexcept
+      : text_(text), valence_(valence), arousal_(arousal) {}
+
+  /// ẑ0 for one step: history 2 x 69 (normalised), z_t 128 (scaled); z0 128.
+  StepCalls compose(const Conditions& c, const Guidance& g, int step, const float* history, const float* z_t, float* z0,
+                    Scratch& s) const noexcept {
+    StepCalls calls;
+    if (g.text != 0.0f) {
+      text_->predict_pair(c.text_embedding, step, history, z_t, s.out, s.pair);
+      for (std::size_t i = 0; i < kLatentDim; ++i) z0[i] = s.out[kLatentDim + i] + g.text * (s.out[i] - s.out[kLatentDim + i]);
+      calls.text_batch = 2;
+    } else {
+      text_->predict_uncond(step, history, z_t, z0, s.single);
+      calls.text_batch = 1;
+    }
+    if (valence_ && g.valence != 0.0f) {
+      add_guidance(*valence_, c.valence, g.valence, step, history, z_t, z0, s);
+      calls.valence_batch = 2;
+    }
+    if (arousal_ && g.arousal != 0.0f) {
+      add_guidance(*arousal_, c.arousal, g.arousal, step, history, z_t, z0, s);
+      calls.arousal_batch = 2;
+    }
+    return calls;
+  }
+
+ private:
+  void add_guidance(const ScalarPrior& prior, float value, float lambda, int step, const float* history, const float* z_t,
+                    float* z0, Scratch& s) const noexcept {
+    prior.predict_pair(&value, step, history, z_t, s.out, s.pair);
+    for (std::size_t i = 0; i < kLatentDim; ++i) z0[i] += lambda * (s.out[i] - s.out[kLatentDim + i]);
+  }
+
+  const TextPrior* text_ = nullptr;
+  const ScalarPrior* valence_ = nullptr;
+  const ScalarPrior* arousal_ = nullptr;
+};
+
+/// Ancestral sampling over the 10 respaced steps, k = 9 .. 0, from z (holding z_T) to z (holding
+/// ẑ0's final value, the clean latent in the scaled space). noise(k, eps) fills 128 floats for
+/// steps k > 0; on_step(k, z0_hat, z) sees every step (tests record the trajectory).
+struct NoSteps {
+  void operator()(std::size_t, const float*, const float*) const noexcept {}
+};
+
+template <class Motion, class Noise, class OnStep = NoSteps>
+void sample(const Composer<Motion>& composer, const RespacedSchedule& schedule, const Conditions& c, const Guidance& g,
+            const float* history, float* z, Noise&& noise, typename Composer<Motion>::Scratch& s, OnStep&& on_step = {}) noexcept {
+  alignas(64) float z0[kLatentDim];
+  alignas(64) float eps[kLatentDim];
+  for (std::size_t k = kSampleSteps; k-- > 0;) {
+    composer.compose(c, g, schedule.timesteps[k], history, z, z0, s);
+    const float a = float(schedule.coef_x0[k]), b = float(schedule.coef_xt[k]);
+    if (k > 0) {
+      noise(k, eps);
+      const float sigma = float(schedule.sigma[k]);
+      for (std::size_t i = 0; i < kLatentDim; ++i) z[i] = a * z0[i] + b * z[i] + sigma * eps[i];
+    } else {
+      for (std::size_t i = 0; i < kLatentDim; ++i) z[i] = a * z0[i] + b * z[i];
+    }
+    on_step(k, z0, z);
+  }
+}
+
+}  // namespace pamor::diffusion

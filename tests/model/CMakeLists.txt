@@ -1,0 +1,25 @@
+# The C++ networks and sampler against the PyTorch reference: golden vectors are produced by
+# training/pamor_train/golden.py at test time (a ctest fixture), from randomly initialised models in
+# which every parameter has its own values, then compared block by block and over a rollout.
+if(NOT PAMOR_PYTHON)
+  message(STATUS "pamor: no /usr/bin/python3: model parity tests not registered")
+  return()
+endif()
+set(golden_dir ${CMAKE_CURRENT_BINARY_DIR}/golden)
+foreach(preset tiny small)
+  add_test(NAME model_golden_${preset}
+    COMMAND ${PAMOR_PYTHON} -m pamor_train.golden --preset ${preset} --random-seed 5
+      --model-out ${golden_dir}/${preset} --out ${golden_dir}/${preset}-golden.safetensors
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/training)
+  set_tests_properties(model_golden_${preset} PROPERTIES FIXTURES_SETUP model_golden
+    ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
+endforeach()
+
+add_executable(test_model_parity test_model_parity.cpp)
+target_link_libraries(test_model_parity PRIVATE pamor::core GTest::gtest_main)
+target_compile_definitions(test_model_parity PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}")
+pamor_target_warnings(test_model_parity)
+include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
+pamor_target_simd(test_model_parity)
+gtest_discover_tests(test_model_parity DISCOVERY_TIMEOUT 60
+  PROPERTIES FIXTURES_REQUIRED model_golden)

@@ -1,0 +1,269 @@
+// The C++ networks and the composed sampler against the PyTorch reference, block by block and over a
+// 3-primitive rollout (3 primitives x 10 steps x 3 priors) with the reference's injected noise.
+// The golden file holds the reference's float64 evaluation of the model's float32 weights.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "pamor/diffusion/composer.hpp"
+#include "pamor/io/safetensors.hpp"
+#include "pamor/model/mvae.hpp"
+#include "pamor/model/prior.hpp"
+#include "pamor/model/text_encoder.hpp"
+
+namespace {
+
+using namespace pamor;
+using model::kFeatures;
+using model::kLatentDim;
+
+constexpr double kTolerance = 1e-4;  // relative, fp32 against the float64 reference
+
+/// max |got - want| / max |want| over a tensor (or a slice of it).
+double relative_error(const float* got, const double* want, std::size_t n) {
+  double diff = 0, scale = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    diff = std::max(diff, std::abs(double(got[i]) - want[i]));
+    scale = std::max(scale, std::abs(want[i]));
+  }
+  return diff / std::max(scale, 1e-12);
+}
+
+std::vector<float> to_float(const double* x, std::size_t n) { return std::vector<float>(x, x + n); }
+
+struct Golden {
+  explicit Golden(const std::string& preset)
+      : dir(std::string(PAMOR_GOLDEN_DIR) + "/" + preset), file(io::SafeTensors::load(std::string(PAMOR_GOLDEN_DIR) + "/" + preset + "-golden.safetensors")) {}
+  const double* operator()(const std::string& name) const { return file.tensor<double>(name).data; }
+  std::size_t size(const std::string& name) const { return file.tensor<double>(name).numel; }
+  std::string dir;
+  io::SafeTensors file;
+};
+
+// An observer that compares every stage with the reference trace `<prefix>.layerN` / `.tokens`,
+// only on the rows [row0, row0 + rows) of batch entry `b` (a trace is [batch, tokens, width]).
+template <std::size_t Width> struct TraceCheck {
+  const Golden& g;
+  std::string prefix;
+  std::size_t batch_entries, tokens;
+  double worst = 0;
+  template <class Tokens> void operator()(std::size_t stage, const Tokens& x) {
+    const std::string name = prefix + (stage == 0 ? ".tokens" : ".layer" + std::to_string(stage - 1));
+    const double* want = g(name);
+    ASSERT_EQ(g.size(name), batch_entries * tokens * Width) << name;
+    const double err = relative_error(x.data(), want, batch_entries * tokens * Width);
+    EXPECT_LT(err, kTolerance) << name;
+    worst = std::max(worst, err);
+  }
+};
+
+template <class Preset> class ModelParity : public ::testing::Test {
+ protected:
+  using Motion = typename Preset::Motion;
+  using Text = typename Preset::Text;
+  static std::string preset_name() { return Motion::kWidth == 64 ? "tiny" : "small"; }
+};
+
+using Presets = ::testing::Types<model::TinyPreset, model::SmallPreset>;
+TYPED_TEST_SUITE(ModelParity, Presets);
+
+TYPED_TEST(ModelParity, MvaeEncoderAndDecoder) {
+  using M = typename TestFixture::Motion;
+  const Golden g(TestFixture::preset_name());
+  const io::SafeTensors f = io::SafeTensors::load(g.dir + "/mvae.safetensors");
+  model::check_mvae_config<M>(f);
+
+  auto enc = std::make_unique<model::MvaeEncoder<M>>(f);
+  auto enc_scratch = std::make_unique<typename model::MvaeEncoder<M>::Scratch>();
+  const auto frames = to_float(g("mvae.encoder.input"), 10 * kFeatures);
+  float mu[kLatentDim], logvar[kLatentDim];
+  TraceCheck<M::kWidth> enc_trace{g, "mvae.encoder.trace", 1, 12};
+  enc->encode(frames.data(), mu, logvar, *enc_scratch, enc_trace);
+  EXPECT_LT(relative_error(mu, g("mvae.encoder.mu"), kLatentDim), kTolerance);
+  EXPECT_LT(relative_error(logvar, g("mvae.encoder.logvar"), kLatentDim), kTolerance);
+
+  auto dec = std::make_unique<model::MvaeDecoder<M>>(f);
+  auto dec_scratch = std::make_unique<typename model::MvaeDecoder<M>::Scratch>();
+  const auto z = to_float(g("mvae.decoder.z"), kLatentDim);
+  const auto history = to_float(g("mvae.decoder.history"), 2 * kFeatures);
+  float out[8 * kFeatures];
+  TraceCheck<M::kWidth> dec_trace{g, "mvae.decoder.trace", 1, 11};
+  dec->decode(z.data(), history.data(), out, *dec_scratch, dec_trace);
+  EXPECT_LT(relative_error(out, g("mvae.decoder.output"), 8 * kFeatures), kTolerance);
+}
+
+TYPED_TEST(ModelParity, EachPriorConditionalAndUnconditional) {
+  using M = typename TestFixture::Motion;
+  const Golden g(TestFixture::preset_name());
+  auto scratch = std::make_unique<model::PriorScratch<M, 2>>();
+  auto check = [&](auto& prior, const std::string& name) {
+    const std::string in = "prior." + name + ".input.", tr = "prior." + name + ".trace.";
+    const std::int64_t* step = g.file.tensor<std::int64_t>(in + "step").data;
+    const std::uint8_t* uncond = g.file.tensor<std::uint8_t>(in + "uncond").data;
+    ASSERT_EQ(step[0], step[1]);
+    ASSERT_EQ(uncond[0], 0);
+    ASSERT_EQ(uncond[1], 1);
+    const std::size_t cond_dim = g.size(tr + "cond") / 2;
+    const auto cond = to_float(g(tr + "cond"), cond_dim);
+    // Both rows share history and z_t in the reference's first call.
+    const auto history = to_float(g(in + "history"), 2 * kFeatures);
+    const auto z_t = to_float(g(in + "z_t"), kLatentDim);
+    float out[2 * kLatentDim];
+    TraceCheck<M::kWidth> trace{g, tr.substr(0, tr.size() - 1), 2, 5};
+    prior.predict_pair(cond.data(), int(step[0]), history.data(), z_t.data(), out, *scratch, trace);
+    EXPECT_LT(relative_error(out, g(tr + "output"), 2 * kLatentDim), kTolerance) << name;
+  };
+  {
+    const io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
+    model::check_prior_config<M>(f, model::Condition::text);
+    auto p = std::make_unique<model::TextPrior<M>>(f);
+    check(*p, "text");
+  }
+  for (auto c : {model::Condition::valence, model::Condition::arousal}) {
+    const std::string name = model::condition_name(c);
+    const io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_" + name + ".safetensors");
+    model::check_prior_config<M>(f, c);
+    auto p = std::make_unique<model::ScalarPrior<M>>(f);
+    check(*p, name);
+  }
+}
+
+TYPED_TEST(ModelParity, TextEncoder) {
+  using T = typename TestFixture::Text;
+  const Golden g(TestFixture::preset_name());
+  const io::SafeTensors f = io::SafeTensors::load(g.dir + "/text_encoder.safetensors");
+  model::check_text_encoder_config<T>(f);
+  auto enc = std::make_unique<model::TextEncoder<T>>(f);
+  auto scratch = std::make_unique<typename model::TextEncoder<T>::Scratch>();
+  const std::int64_t* ids = g.file.tensor<std::int64_t>("text.ids").data;
+  const std::size_t prompts = g.size("text.embedding") / model::kTextEmbedDim;
+  ASSERT_EQ(prompts, 3u);
+  for (std::size_t p = 0; p < prompts; ++p) {
+    std::int32_t row[T::kContext];
+    std::size_t eot = 0;
+    for (std::size_t t = 0; t < T::kContext; ++t) {
+      row[t] = std::int32_t(ids[p * T::kContext + t]);
+      if (row[t] == 49407 && eot == 0) eot = t;
+    }
+    float out[model::kTextEmbedDim];
+    ASSERT_TRUE(enc->encode(row, eot, out, *scratch));
+    EXPECT_LT(relative_error(out, g("text.embedding") + p * model::kTextEmbedDim, model::kTextEmbedDim), kTolerance) << p;
+  }
+  // Per-layer trace of the first prompt.
+  std::int32_t row[T::kContext];
+  std::size_t eot = 0;
+  for (std::size_t t = 0; t < T::kContext; ++t) {
+    row[t] = std::int32_t(ids[t]);
+    if (row[t] == 49407 && eot == 0) eot = t;
+  }
+  auto first_prompt_trace = [&g](std::size_t stage, const auto& x) {
+    const std::string name = stage == 0 ? "text.trace.tokens" : "text.trace.layer" + std::to_string(stage - 1);
+    EXPECT_LT(relative_error(x.data(), g(name), x.kSize), kTolerance) << name;
+  };
+  float out[model::kTextEmbedDim];
+  EXPECT_TRUE(enc->encode(row, eot, out, *scratch, first_prompt_trace));
+  std::int32_t bad[T::kContext] = {};
+  bad[3] = 49408;
+  EXPECT_FALSE(enc->encode(bad, 4, out, *scratch));
+  EXPECT_FALSE(enc->encode(row, T::kContext, out, *scratch));
+}
+
+TYPED_TEST(ModelParity, ScheduleFromAlphasCumprod) {
+  const Golden g(TestFixture::preset_name());
+  const io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
+  const auto abar = f.tensor<double>("diffusion.alphas_cumprod");
+  const auto s = diffusion::RespacedSchedule::from_alphas_cumprod(abar.data, abar.numel, f.source());
+  const std::int64_t* ts = g.file.tensor<std::int64_t>("schedule.timesteps").data;
+  for (std::size_t k = 0; k < model::kSampleSteps; ++k) {
+    EXPECT_EQ(s.timesteps[k], ts[k]);
+    EXPECT_NEAR(s.coef_x0[k], g("schedule.coef_x0")[k], 1e-14);
+    EXPECT_NEAR(s.coef_xt[k], g("schedule.coef_xt")[k], 1e-14);
+    EXPECT_NEAR(s.sigma[k], g("schedule.sigma")[k], 1e-14);
+  }
+  EXPECT_EQ(s.sigma[0], 0.0);
+}
+
+// 3 primitives x 10 steps x 3 priors with the reference's z_T and every step's noise; the composed
+// ẑ0 and the latent after every step, and the decoded frames, match; the last 2 decoded frames
+// become the next history.
+template <class Motion>
+void check_rollout(const Golden& g, const std::string& prefix, const diffusion::Guidance& guidance, std::size_t primitives) {
+  const io::SafeTensors mvae_file = io::SafeTensors::load(g.dir + "/mvae.safetensors");
+  const io::SafeTensors text_file = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
+  const io::SafeTensors valence_file = io::SafeTensors::load(g.dir + "/prior_valence.safetensors");
+  const io::SafeTensors arousal_file = io::SafeTensors::load(g.dir + "/prior_arousal.safetensors");
+  auto decoder = std::make_unique<model::MvaeDecoder<Motion>>(mvae_file);
+  const model::FeatureNormalizer norm(mvae_file);
+  auto text = std::make_unique<model::TextPrior<Motion>>(text_file);
+  auto valence = std::make_unique<model::ScalarPrior<Motion>>(valence_file);
+  auto arousal = std::make_unique<model::ScalarPrior<Motion>>(arousal_file);
+  const auto abar = text_file.tensor<double>("diffusion.alphas_cumprod");
+  const auto schedule = diffusion::RespacedSchedule::from_alphas_cumprod(abar.data, abar.numel, text_file.source());
+  const diffusion::Composer<Motion> composer(text.get(), valence.get(), arousal.get());
+  auto scratch = std::make_unique<typename diffusion::Composer<Motion>::Scratch>();
+  auto dec_scratch = std::make_unique<typename model::MvaeDecoder<Motion>::Scratch>();
+
+  auto history = to_float(g("rollout.history"), 2 * kFeatures);
+  double worst_z0 = 0, worst_z = 0, worst_frames = 0;
+  for (std::size_t p = 0; p < primitives; ++p) {
+    const auto embedding = to_float(g("rollout.text_embedding") + p * model::kTextEmbedDim, model::kTextEmbedDim);
+    diffusion::Conditions c;
+    c.text_embedding = embedding.data();
+    c.valence = float(g("rollout.valence")[p]);
+    c.arousal = float(g("rollout.arousal")[p]);
+    auto z = to_float(g("rollout.z_T") + p * kLatentDim, kLatentDim);
+    const double* eps = g("rollout.eps") + p * 10 * kLatentDim;
+    auto noise = [&](std::size_t k, float* out) {
+      for (std::size_t i = 0; i < kLatentDim; ++i) out[i] = float(eps[k * kLatentDim + i]);
+    };
+    const double* want_z0 = g(prefix + ".z0_hat") + p * 10 * kLatentDim;
+    const double* want_z = prefix == "rollout" ? g("rollout.z") + p * 10 * kLatentDim : nullptr;
+    auto on_step = [&](std::size_t k, const float* z0, const float* zk) {
+      worst_z0 = std::max(worst_z0, relative_error(z0, want_z0 + k * kLatentDim, kLatentDim));
+      if (want_z) worst_z = std::max(worst_z, relative_error(zk, want_z + k * kLatentDim, kLatentDim));
+    };
+    diffusion::sample(composer, schedule, c, guidance, history.data(), z.data(), noise, *scratch, on_step);
+    EXPECT_LT(relative_error(z.data(), g(prefix + ".latent") + p * kLatentDim, kLatentDim), kTolerance) << prefix << " " << p;
+    // The decoder takes the unscaled latent.
+    for (float& v : z) v *= norm.latent_scale();
+    float frames[8 * kFeatures];
+    decoder->decode(z.data(), history.data(), frames, *dec_scratch);
+    worst_frames = std::max(worst_frames, relative_error(frames, g(prefix + ".frames_norm") + p * 8 * kFeatures, 8 * kFeatures));
+    if (prefix == "rollout") {
+      float denorm[kFeatures];
+      double worst_denorm = 0;
+      for (std::size_t r = 0; r < 8; ++r) {
+        norm.denormalize(frames + r * kFeatures, denorm);
+        worst_denorm = std::max(worst_denorm, relative_error(denorm, g("rollout.frames") + (p * 8 + r) * kFeatures, kFeatures));
+      }
+      EXPECT_LT(worst_denorm, kTolerance) << p;
+    }
+    history.assign(frames + 6 * kFeatures, frames + 8 * kFeatures);
+  }
+  EXPECT_LT(worst_z0, kTolerance) << prefix;
+  EXPECT_LT(worst_z, kTolerance) << prefix;
+  EXPECT_LT(worst_frames, kTolerance) << prefix;
+  std::printf("%s: worst relative error z0_hat %.2e, z %.2e, frames %.2e\n", prefix.c_str(), worst_z0, worst_z, worst_frames);
+}
+
+diffusion::Guidance guidance_of(const Golden& g, const std::string& name) {
+  const double* l = g(name);
+  return {float(l[0]), float(l[1]), float(l[2])};
+}
+
+TYPED_TEST(ModelParity, ComposedRolloutThreePrimitives) {
+  const Golden g(TestFixture::preset_name());
+  check_rollout<typename TestFixture::Motion>(g, "rollout", guidance_of(g, "rollout.guidance"), 3);
+}
+
+// Guidance (5, 0, 0) skips the affect priors; (0, 0, 2) runs the text prior at batch 1 as the base.
+TYPED_TEST(ModelParity, GuidanceThatSkipsPriors) {
+  const Golden g(TestFixture::preset_name());
+  check_rollout<typename TestFixture::Motion>(g, "alt0", guidance_of(g, "alt0.guidance"), 1);
+  check_rollout<typename TestFixture::Motion>(g, "alt1", guidance_of(g, "alt1.guidance"), 1);
+}
+
+}  // namespace
