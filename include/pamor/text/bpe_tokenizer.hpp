@@ -1,0 +1,416 @@
+// CLIP's byte-level BPE tokenizer (49,408 ids), matching training/pamor_train/tokenizer.py.
+//
+//   auto tok = pamor::text::BpeTokenizer::from_file(".../assets/text/clip_bpe_merges.txt");
+//   pamor::text::TokenizedText t = tok.encode("wave right hand");   // 77 ids
+//   // t.ids = [49406, ..., 49407, 0, ...], t.eot_position = where the text encoder reads
+//
+// The merges come as plain text (tools/make_clip_merges.py unpacks them from CLIP's .gz so the
+// core needs no zlib): one version line, then 48,894 lines "left right"; lines after those are
+// ignored, as the reference ignores them. from_merges() takes the same text from memory (for an
+// embedder that links the file in). Loading checks everything and throws pamor::Error naming the
+// source and line: missing file, invalid UTF-8, a line that is not two whitespace-separated
+// symbols, fewer than 48,894 merge lines.
+//
+// Vocabulary, as the reference builds it: ids 0..255 the byte symbols in CLIP's order, 256..511
+// the same with "</w>", 512 + r the r-th merge, 49406 <|startoftext|>, 49407 <|endoftext|> (a
+// string listed twice keeps its last id, as Python's dict comprehension does).
+//
+// encode(): clean_text() (text_clean.hpp), pre-tokenise (pre_tokenize.hpp), map each
+// pre-token's UTF-8 bytes through the byte table and merge by rank. A pre-token that is exactly
+// "<|startoftext|>" or "<|endoftext|>" is that special id (as in the reference). The merging is the
+// reference's (repeatedly merge every occurrence of the best-ranked adjacent pair); when the merges
+// are in training order (every pair ranks after the merges that create its symbols, checked at
+// load; true of CLIP's) the same result is computed with a priority queue in O(n log n) per word,
+// so a huge one-word prompt cannot stall. encode() throws only for invalid UTF-8 under
+// Utf8Errors::strict and for context == 0 (and std::bad_alloc).
+#pragma once
+
+#include <algorithm>
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <fstream>
+#include <functional>
+#include <iterator>
+#include <queue>
+#include <sstream>
+#include <string>
+#include <string_view>
+#include <unordered_map>
+#include <utility>
+#include <vector>
+
+#include "pamor/text/pre_tokenize.hpp"
+#include "pamor/text/text_clean.hpp"
+#include "pamor/text/utf8.hpp"
+#include "pamor/util/error.hpp"
+
+namespace pamor::text {
+
+/// CLIP's byte -> printable character table, in CLIP's order: `order[i]` is the byte whose
+/// symbol has id i; `to_unicode[b]` the character byte b is written as.
+struct ClipByteTable {
+  std::array<std::uint8_t, 256> order{};
+  std::array<char32_t, 256> to_unicode{};
+};
+
+inline ClipByteTable clip_byte_table() {
+  ClipByteTable t;
+  std::array<bool, 256> printable{};
+  std::size_t k = 0;
+  const auto add_range = [&](int lo, int hi) {
+    for (int b = lo; b <= hi; ++b) {
+      printable[std::size_t(b)] = true;
+      t.order[k++] = static_cast<std::uint8_t>(b);
+      t.to_unicode[std::size_t(b)] = char32_t(b);
+    }
+  };
+  add_range('!', '~');
+  add_range(0xA1, 0xAC);
+  add_range(0xAE, 0xFF);
+  char32_t extra = 256;
+  for (int b = 0; b < 256; ++b) {
+    if (printable[std::size_t(b)]) continue;
+    t.order[k++] = static_cast<std::uint8_t>(b);
+    t.to_unicode[std::size_t(b)] = extra++;
+  }
+  return t;
+}
+
+/// One prompt as the text encoder takes it.
+struct TokenizedText {
+  std::vector<std::int32_t> ids;  ///< exactly `context` ids: SOT, tokens, EOT, then 0s
+  std::size_t eot_position = 0;   ///< index of the first highest id (= first EOT): where CLIP reads
+};
+
+/// How words are merged (both give the reference's result; `reference` is the literal algorithm).
+enum class BpeAlgorithm { automatic, reference };
+
+struct BpeTokenizerOptions {
+  /// Cache word -> ids (as the reference does). Off by default; when on, encode() is not
+  /// safe to call from several threads at once.
+  bool cache_words = false;
+  std::size_t max_cache_entries = 16384;
+  BpeAlgorithm algorithm = BpeAlgorithm::automatic;
+};
+
+class BpeTokenizer {
+ public:
+  static constexpr std::size_t kNumMerges = 48894;  // 49152 - 256 - 2
+  static constexpr std::size_t kVocabSize = 512 + kNumMerges + 2;
+  static constexpr std::size_t kDefaultContext = 77;
+
+  /// Reads the plain merges file at `path`.
+  static BpeTokenizer from_file(const std::string& path, BpeTokenizerOptions options = {}) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path + ": cannot open the CLIP BPE merges file");
+    std::ostringstream buf;
+    buf << in.rdbuf();
+    if (in.bad()) throw Error(path + ": cannot read the CLIP BPE merges file");
+    return from_merges(buf.str(), path, options);
+  }
+
+  /// Parses merges text held in memory; `source` names it in errors.
+  static BpeTokenizer from_merges(std::string_view contents, const std::string& source,
+                                  BpeTokenizerOptions options = {}) {
+    BpeTokenizer t;
+    t.options_ = options;
+    t.load(contents, source);
+    return t;
+  }
+
+  std::size_t vocab_size() const noexcept { return id_to_string_.size(); }
+  std::int32_t sot_id() const noexcept { return sot_; }
+  std::int32_t eot_id() const noexcept { return eot_; }
+  /// Whether words are merged with the priority queue (merges in training order).
+  bool uses_priority_queue() const noexcept { return use_heap_; }
+  /// The vocabulary string of `id` (byte-mapped characters, "</w>" ending a word), or "".
+  std::string token_string(std::int32_t id) const {
+    return id >= 0 && std::size_t(id) < id_to_string_.size() ? id_to_string_[std::size_t(id)] : std::string();
+  }
+
+  /// [SOT, ids..., EOT] padded with 0 to `context`; a too-long prompt is cut and still ends in
+  /// EOT (the reference's tokenize(); context 1 gives [EOT]).
+  TokenizedText encode(std::string_view utf8, std::size_t context = kDefaultContext,
+                       Utf8Errors errors = Utf8Errors::strict) const {
+    if (context == 0) throw Error("BpeTokenizer::encode: the context must hold at least one token");
+    const std::size_t room = context >= 2 ? context - 2 : 0;
+    std::vector<std::int32_t> body = token_ids(utf8, errors, room);
+    TokenizedText out;
+    out.ids.assign(context, 0);
+    if (context == 1) {
+      out.ids[0] = eot_;
+    } else {
+      const std::size_t n = std::min(body.size(), room);
+      out.ids[0] = sot_;
+      std::copy(body.begin(), body.begin() + std::ptrdiff_t(n), out.ids.begin() + 1);
+      out.ids[n + 1] = eot_;
+    }
+    std::size_t best = 0;
+    for (std::size_t i = 1; i < out.ids.size(); ++i) {
+      if (out.ids[i] > out.ids[best]) best = i;
+    }
+    out.eot_position = best;
+    return out;
+  }
+
+  /// The ids of `utf8` without SOT/EOT and without truncation (the reference's encode()).
+  std::vector<std::int32_t> encode_ids(std::string_view utf8, Utf8Errors errors = Utf8Errors::strict) const {
+    return token_ids(utf8, errors, static_cast<std::size_t>(-1));
+  }
+
+  /// BPE of one pre-token given as raw UTF-8 bytes (no clean-up), appended to `out`.
+  void bpe_word(std::string_view bytes, std::vector<std::int32_t>& out) const {
+    if (bytes.empty()) return;
+    if (bytes == "<|startoftext|>") {
+      out.push_back(sot_);
+      return;
+    }
+    if (bytes == "<|endoftext|>") {
+      out.push_back(eot_);
+      return;
+    }
+    if (options_.cache_words) {
+      const auto it = cache_.find(std::string(bytes));
+      if (it != cache_.end()) {
+        out.insert(out.end(), it->second.begin(), it->second.end());
+        return;
+      }
+    }
+    std::vector<std::int32_t> parts(bytes.size());
+    for (std::size_t i = 0; i + 1 < bytes.size(); ++i) parts[i] = base_id_[static_cast<std::uint8_t>(bytes[i])];
+    parts.back() = base_end_id_[static_cast<std::uint8_t>(bytes.back())];
+    if (use_heap_ && options_.algorithm == BpeAlgorithm::automatic) merge_with_queue(parts);
+    else merge_reference(parts);
+    out.insert(out.end(), parts.begin(), parts.end());
+    if (options_.cache_words) {
+      if (cache_.size() >= options_.max_cache_entries) cache_.clear();
+      cache_.emplace(std::string(bytes), std::move(parts));
+    }
+  }
+
+ private:
+  struct Merge {
+    std::int32_t rank;
+    std::int32_t merged;
+  };
+
+  static std::uint64_t pair_key(std::int32_t a, std::int32_t b) noexcept {
+    return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint64_t(std::uint32_t(b));
+  }
+
+  const Merge* find_pair(std::int32_t a, std::int32_t b) const noexcept {
+    const auto it = pairs_.find(pair_key(a, b));
+    return it == pairs_.end() ? nullptr : &it->second;
+  }
+
+  std::vector<std::int32_t> token_ids(std::string_view utf8, Utf8Errors errors, std::size_t enough) const {
+    const std::u32string cleaned = clean_text(decode_utf8(utf8, errors, "prompt"));
+    std::vector<std::int32_t> ids;
+    std::string bytes;
+    for_each_pre_token(cleaned, [&](std::u32string_view token) {
+      if (ids.size() >= enough) return false;
+      bytes.clear();
+      for (char32_t cp : token) append_utf8(bytes, cp);
+      bpe_word(bytes, ids);
+      return ids.size() < enough;
+    });
+    return ids;
+  }
+
+  // The reference: while some adjacent pair is a merge, merge every occurrence (left to right) of
+  // the best-ranked one.
+  void merge_reference(std::vector<std::int32_t>& parts) const {
+    std::vector<std::int32_t> next;
+    while (parts.size() > 1) {
+      const Merge* best = nullptr;
+      std::int32_t best_a = 0, best_b = 0;
+      for (std::size_t i = 0; i + 1 < parts.size(); ++i) {
+        const Merge* m = find_pair(parts[i], parts[i + 1]);
+        if (m && (!best || m->rank < best->rank)) {
+          best = m;
+          best_a = parts[i];
+          best_b = parts[i + 1];
+        }
+      }
+      if (!best) break;
+      next.clear();
+      for (std::size_t i = 0; i < parts.size();) {
+        if (i + 1 < parts.size() && parts[i] == best_a && parts[i + 1] == best_b) {
+          next.push_back(best->merged);
+          i += 2;
+        } else {
+          next.push_back(parts[i++]);
+        }
+      }
+      parts.swap(next);
+    }
+  }
+
+  // Same result when merges are in training order: then merging never creates a pair ranked
+  // before the current one, so taking pairs by (rank, position) and skipping stale entries visits
+  // the reference's rounds in order, each left to right.
+  void merge_with_queue(std::vector<std::int32_t>& parts) const {
+    const std::size_t n = parts.size();
+    if (n < 2) return;
+    if (n >= 0xFFFFFFFFu) {
+      merge_reference(parts);
+      return;
+    }
+    struct Entry {
+      std::int32_t rank;
+      std::uint32_t left;
+      std::int32_t a, b;
+      bool operator>(const Entry& o) const noexcept { return rank != o.rank ? rank > o.rank : left > o.left; }
+    };
+    constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+    std::vector<std::uint32_t> prev(n), next(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      prev[i] = i == 0 ? kNone : std::uint32_t(i - 1);
+      next[i] = i + 1 == n ? kNone : std::uint32_t(i + 1);
+    }
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
+    const auto push = [&](std::uint32_t left) {
+      if (left == kNone || next[left] == kNone) return;
+      const std::int32_t a = parts[left], b = parts[next[left]];
+      if (const Merge* m = find_pair(a, b)) queue.push(Entry{m->rank, left, a, b});
+    };
+    for (std::size_t i = 0; i + 1 < n; ++i) push(std::uint32_t(i));
+    std::vector<bool> alive(n, true);
+    while (!queue.empty()) {
+      const Entry e = queue.top();
+      queue.pop();
+      const std::uint32_t right = next[e.left];
+      if (!alive[e.left] || right == kNone || parts[e.left] != e.a || parts[right] != e.b) continue;
+      const Merge* m = find_pair(e.a, e.b);
+      parts[e.left] = m->merged;
+      alive[right] = false;
+      next[e.left] = next[right];
+      if (next[right] != kNone) prev[next[right]] = e.left;
+      push(prev[e.left]);
+      push(e.left);
+    }
+    std::size_t k = 0;
+    for (std::uint32_t i = 0; i != kNone; i = next[i]) parts[k++] = parts[i];
+    parts.resize(k);
+  }
+
+  void load(std::string_view contents, const std::string& source) {
+    // The reference decodes the whole file as UTF-8 (strictly) before splitting it.
+    if (!is_valid_utf8(contents)) {
+      std::size_t pos = 0;
+      while (pos < contents.size()) {
+        char32_t cp = 0;
+        std::size_t bad = 1;
+        const std::size_t len = detail::utf8_sequence(contents, pos, cp, bad);
+        if (len == 0) break;
+        pos += len;
+      }
+      throw Error(source + ":" + std::to_string(line_of(contents, pos)) + ": invalid UTF-8 in the CLIP BPE merges");
+    }
+    // Lines as Python's text mode gives them ("\r\n", "\r" and "\n" all end a line), then
+    // split("\n"): line 0 is the version, lines 1..48894 the merges, the rest is ignored.
+    std::vector<std::pair<std::string, std::string>> merges;
+    merges.reserve(kNumMerges);
+    std::size_t pos = 0, line = 0;
+    std::vector<std::string> fields;
+    while (merges.size() < kNumMerges) {
+      if (pos >= contents.size()) {  // no line left, or only the empty piece after a final newline
+        throw Error(source + ": ends after line " + std::to_string(line) + "; expected a version line and " +
+                    std::to_string(kNumMerges) + " merge lines, found " + std::to_string(merges.size()) + " merges");
+      }
+      std::size_t end = pos;
+      while (end < contents.size() && contents[end] != '\n' && contents[end] != '\r') ++end;
+      const std::string_view text = contents.substr(pos, end - pos);
+      pos = end + 1;
+      if (end + 1 < contents.size() && contents[end] == '\r' && contents[end + 1] == '\n') ++pos;
+      ++line;
+      if (line == 1) continue;  // version line
+      split_fields(decode_utf8(text), fields);
+      if (fields.size() != 2) {
+        throw Error(source + ":" + std::to_string(line) + ": expected a merge of two symbols separated by " +
+                    "whitespace, found " + std::to_string(fields.size()) + " field(s)");
+      }
+      merges.emplace_back(std::move(fields[0]), std::move(fields[1]));
+    }
+    build(merges);
+  }
+
+  static std::size_t line_of(std::string_view contents, std::size_t pos) {
+    std::size_t line = 1;
+    for (std::size_t i = 0; i < pos && i < contents.size(); ++i) {
+      if (contents[i] == '\n') ++line;
+      else if (contents[i] == '\r' && !(i + 1 < contents.size() && contents[i + 1] == '\n')) ++line;
+    }
+    return line;
+  }
+
+  // Python's str.split() with no argument.
+  static void split_fields(std::u32string_view line, std::vector<std::string>& fields) {
+    fields.clear();
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && py_is_space(line[i])) ++i;
+      if (i == line.size()) break;
+      std::size_t j = i;
+      while (j < line.size() && !py_is_space(line[j])) ++j;
+      fields.push_back(encode_utf8(line.substr(i, j - i)));
+      i = j;
+    }
+  }
+
+  void build(const std::vector<std::pair<std::string, std::string>>& merges) {
+    const ClipByteTable table = clip_byte_table();
+    id_to_string_.clear();
+    id_to_string_.reserve(kVocabSize);
+    for (std::size_t i = 0; i < 256; ++i) id_to_string_.push_back(encode_utf8(std::u32string(1, table.to_unicode[table.order[i]])));
+    for (std::size_t i = 0; i < 256; ++i) id_to_string_.push_back(id_to_string_[i] + "</w>");
+    for (const auto& m : merges) id_to_string_.push_back(m.first + m.second);
+    id_to_string_.push_back("<|startoftext|>");
+    id_to_string_.push_back("<|endoftext|>");
+    std::unordered_map<std::string, std::int32_t> ids;
+    ids.reserve(id_to_string_.size() * 2);
+    for (std::size_t i = 0; i < id_to_string_.size(); ++i) ids[id_to_string_[i]] = std::int32_t(i);  // last wins
+    const auto id_of = [&](const std::string& s) {
+      const auto it = ids.find(s);
+      return it == ids.end() ? std::int32_t(-1) : it->second;
+    };
+    for (std::size_t i = 0; i < 256; ++i) {
+      const std::uint8_t b = table.order[i];
+      base_id_[b] = id_of(id_to_string_[i]);
+      base_end_id_[b] = id_of(id_to_string_[i + 256]);
+    }
+    sot_ = id_of("<|startoftext|>");
+    eot_ = id_of("<|endoftext|>");
+    pairs_.clear();
+    pairs_.reserve(merges.size() * 2);
+    for (std::size_t r = 0; r < merges.size(); ++r) {
+      const std::int32_t a = id_of(merges[r].first), b = id_of(merges[r].second);
+      if (a < 0 || b < 0) continue;  // a symbol no word can hold: the pair never occurs
+      pairs_[pair_key(a, b)] = Merge{std::int32_t(r), id_of(merges[r].first + merges[r].second)};  // last wins
+    }
+    // Training order: every pair ranks after each merge that creates one of its symbols.
+    std::vector<std::int32_t> created(id_to_string_.size(), -1);
+    for (const auto& kv : pairs_) {
+      std::int32_t& c = created[std::size_t(kv.second.merged)];
+      c = std::max(c, kv.second.rank);
+    }
+    use_heap_ = true;
+    for (const auto& kv : pairs_) {
+      const auto a = std::size_t(kv.first >> 32), b = std::size_t(kv.first & 0xFFFFFFFFu);
+      if (created[a] >= kv.second.rank || created[b] >= kv.second.rank) use_heap_ = false;
+    }
+    cache_.clear();
+  }
+
+  BpeTokenizerOptions options_;
+  std::vector<std::string> id_to_string_;
+  std::unordered_map<std::uint64_t, Merge> pairs_;
+  std::array<std::int32_t, 256> base_id_{};
+  std::array<std::int32_t, 256> base_end_id_{};
+  std::int32_t sot_ = 0, eot_ = 0;
+  bool use_heap_ = false;
+  mutable std::unordered_map<std::string, std::vector<std::int32_t>> cache_;
+};
+
+}  // namespace pamor::text
