@@ -3,7 +3,10 @@ add_executable(pamor
   pamor/main.cpp
   pamor/cmd_fk.cpp
   pamor/cmd_features.cpp
-  pamor/cmd_label.cpp)
+  pamor/cmd_label.cpp
+  pamor/cmd_bench.cpp)
 target_link_libraries(pamor PRIVATE pamor::core)
 pamor_target_warnings(pamor)
+include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
+pamor_target_simd(pamor)
 install(TARGETS pamor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -44,6 +44,14 @@ const Command kCommands[] = {
      "cue statistics of a set of clips, as JSON",
      "  --fps F      the rate of every listed clip; each is resampled to 20 Hz first\n"
      "  --out S.json {\"mean\":{\"s\",\"bz\",\"theta\",\"speed\",\"accel\"},\"std\":{...},\"q_v\":[q10,q90],\"q_a\":[q10,q90]}\n"},
+    {"bench", pamor::cli::cmd_bench,
+     "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json]",
+     "time whole primitives on random weights against the read-bandwidth floor measured in the same run",
+     "  --preset      network size (default small)\n"
+     "  --precision   how the Linear weights are stored (default fp32); accumulation is always fp32\n"
+     "  --primitives  timed primitives after 2 warm-up ones (default 20)\n"
+     "  --json        one JSON object: preset, threads, precision, primitives, ms_per_primitive{min,median,max},\n"
+     "                weight_bytes_per_primitive, read_bandwidth_gbs, floor_ms, ratio_to_floor, realtime_factor\n"},
 };
 
 void print_overview() {

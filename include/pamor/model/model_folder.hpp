@@ -1,0 +1,160 @@
+// A model folder (docs/weights-format.md): manifest.json plus one safetensors file per component.
+// Opening it checks everything a generator relies on before any network is built: the manifest's
+// format and conventions, each file's SHA-256 against the manifest, each file's own validation
+// (pamor::io::SafeTensors) and the priors' shared schedule. Errors name the file.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "pamor/affect/va_stats.hpp"
+#include "pamor/diffusion/composer.hpp"
+#include "pamor/io/json.hpp"
+#include "pamor/io/safetensors.hpp"
+#include "pamor/model/architecture.hpp"
+#include "pamor/robot/g1_model.hpp"
+#include "pamor/util/sha256.hpp"
+
+namespace pamor::model {
+
+struct ModelFolder {
+  std::string dir;
+  std::string preset;                       ///< manifest "preset"
+  std::string source;                       ///< manifest "source" (how it was made)
+  diffusion::Guidance default_guidance;     ///< manifest diffusion.guidance
+  std::size_t context = 77;                 ///< tokenizer context length
+  io::SafeTensors mvae, text_encoder, prior_text;
+  std::optional<io::SafeTensors> prior_valence, prior_arousal;
+  affect::VaStats va_stats;                 ///< the labeller statistics the model was trained with
+
+  /// Opens `dir`; `verify_digests` re-hashes every file against the manifest (a corrupted or
+  /// swapped file then fails here rather than producing motion).
+  static ModelFolder open(const std::string& dir, bool verify_digests = true) {
+    const std::string manifest_path = dir + "/manifest.json";
+    const json::Value m = json::parse(read_text(manifest_path), manifest_path);
+    auto fail = [&](const std::string& what) { return Error(manifest_path + ": " + what); };
+    if (!m.is_object()) throw fail("not a JSON object");
+    if (!m.find("format") || !m.at("format").is_string() || m.at("format").as_string() != "pamor")
+      throw fail("not a PAMoR model manifest (format is not \"pamor\")");
+    if (!m.find("format_version") || !m.at("format_version").is_number() || m.at("format_version").as_number() != 1)
+      throw fail("unsupported format_version (this build reads 1)");
+    auto expect_number = [&](const json::Value& obj, const char* key, double want, const std::string& where) {
+      const json::Value* v = obj.find(key);
+      if (!v || !v->is_number() || v->as_number() != want)
+        throw fail(where + key + " must be " + json::number(want));
+    };
+    expect_number(m, "fps", 20, "");
+    expect_number(m, "history", double(kHistoryFrames), "");
+    expect_number(m, "future", double(kFutureFrames), "");
+    expect_number(m, "features", double(kFeatures), "");
+    expect_number(m, "latent", double(kLatentDim), "");
+    const auto& joints = m.at("joint_order");
+    if (!joints.is_array() || joints.as_array().size() != g1::kNumJoints) throw fail("joint_order must list the 29 G1 joints");
+    for (std::size_t i = 0; i < g1::kNumJoints; ++i)
+      if (!joints.as_array()[i].is_string() || joints.as_array()[i].as_string() != g1::kJoints[i].name)
+        throw fail("joint_order[" + std::to_string(i) + "] is not " + g1::kJoints[i].name + " (Unitree's order)");
+    const auto& tok = m.at("tokenizer");
+    if (!tok.find("type") || !tok.at("type").is_string() || tok.at("type").as_string() != "clip-bpe")
+      throw fail("tokenizer.type must be \"clip-bpe\"");
+    expect_number(tok, "vocab_size", double(kVocabSize), "tokenizer.");
+    const auto& diff = m.at("diffusion");
+    for (const auto& [key, want] : {std::pair<const char*, const char*>{"schedule", "cosine"}, {"prediction", "x0"},
+                                    {"variance", "fixed_small"}})
+      if (!diff.find(key) || !diff.at(key).is_string() || diff.at(key).as_string() != want)
+        throw fail(std::string("diffusion.") + key + " must be \"" + want + "\"");
+    expect_number(diff, "steps", kTrainSteps, "diffusion.");
+    expect_number(diff, "sample_steps", double(kSampleSteps), "diffusion.");
+
+    ModelFolder f;
+    f.dir = dir;
+    f.preset = m.find("preset") && m.at("preset").is_string() ? m.at("preset").as_string() : "";
+    f.source = m.find("source") && m.at("source").is_string() ? m.at("source").as_string() : "";
+    f.context = std::size_t(number_in(tok, "context", 1, 1024, manifest_path));
+    const auto& g = diff.at("guidance");
+    f.default_guidance = {float(number_in(g, "text", 0, 100, manifest_path)), float(number_in(g, "valence", 0, 100, manifest_path)),
+                          float(number_in(g, "arousal", 0, 100, manifest_path))};
+
+    const json::Value* digests = m.find("sha256");
+    auto load = [&](const json::Value& name_value, const std::string& what) {
+      if (!name_value.is_string()) throw fail(what + " must be a file name");
+      const std::string& name = name_value.as_string();
+      // Plain names inside the folder only.
+      if (name.empty() || name.find('/') != std::string::npos || name.find("..") != std::string::npos)
+        throw fail(what + " '" + name + "' is not a plain file name");
+      const std::string path = dir + "/" + name;
+      if (verify_digests) {
+        const json::Value* d = digests ? digests->find(name) : nullptr;
+        if (!d || !d->is_string()) throw fail("no sha256 for " + name);
+        if (Sha256::of_file(path) != d->as_string())
+          throw Error(path + ": SHA-256 does not match the manifest (corrupted or replaced file)");
+      }
+      return io::SafeTensors::load(path);
+    };
+    const auto& comps = m.at("components");
+    f.mvae = load(comps.at("mvae"), "components.mvae");
+    f.text_encoder = load(comps.at("text_encoder"), "components.text_encoder");
+    const auto& priors = comps.at("priors");
+    if (!priors.find("text")) throw fail("components.priors.text is required (the composer's base)");
+    f.prior_text = load(priors.at("text"), "components.priors.text");
+    if (priors.find("valence")) f.prior_valence = load(priors.at("valence"), "components.priors.valence");
+    if (priors.find("arousal")) f.prior_arousal = load(priors.at("arousal"), "components.priors.arousal");
+    f.va_stats = va_stats_of(f.mvae);
+    return f;
+  }
+
+  /// The respaced schedule, checked to be the same in every prior.
+  diffusion::RespacedSchedule schedule() const {
+    const auto base = prior_text.tensor<double>("diffusion.alphas_cumprod");
+    for (const auto* p : {prior_valence ? &*prior_valence : nullptr, prior_arousal ? &*prior_arousal : nullptr}) {
+      if (!p) continue;
+      const auto other = p->tensor<double>("diffusion.alphas_cumprod");
+      if (other.numel != base.numel || !std::equal(base.data, base.data + base.numel, other.data))
+        throw Error(p->source() + ": diffusion.alphas_cumprod differs from " + prior_text.source() + "'s");
+    }
+    return diffusion::RespacedSchedule::from_alphas_cumprod(base.data, base.numel, prior_text.source());
+  }
+
+ private:
+  static std::string read_text(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(path + ": cannot open for reading");
+    std::string s((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw Error(path + ": read error");
+    return s;
+  }
+  static double number_in(const json::Value& obj, const char* key, double lo, double hi, const std::string& where) {
+    const json::Value* v = obj.find(key);
+    if (!v || !v->is_number() || !(v->as_number() >= lo && v->as_number() <= hi))
+      throw Error(where + ": " + key + " must be a number in [" + json::number(lo) + ", " + json::number(hi) + "]");
+    return v->as_number();
+  }
+  static affect::VaStats va_stats_of(const io::SafeTensors& f) {
+    auto read = [&](const char* name, std::size_t n, double* out) {
+      const io::TensorInfo& info = f.info(name);
+      if (info.numel != n) throw Error(f.source() + ": tensor '" + name + "' must have " + std::to_string(n) + " values");
+      if (info.dtype == io::Dtype::F64) {
+        const double* p = f.tensor<double>(name).data;
+        std::copy(p, p + n, out);
+      } else {
+        const float* p = f.tensor<float>(name).data;
+        for (std::size_t i = 0; i < n; ++i) out[i] = p[i];
+      }
+    };
+    double mean[5], std[5];
+    affect::VaStats st;
+    read("va.mean", 5, mean);
+    read("va.std", 5, std);
+    read("va.q_v", 2, st.q_v.data());
+    read("va.q_a", 2, st.q_a.data());
+    for (std::size_t i = 0; i < affect::kNumCues; ++i) {
+      if (!(std[i] > 0)) throw Error(f.source() + ": tensor 'va.std' has a non-positive entry");
+      affect::cue(st.mean, i) = mean[i];
+      affect::cue(st.std, i) = std[i];
+    }
+    return st;
+  }
+};
+
+}  // namespace pamor::model

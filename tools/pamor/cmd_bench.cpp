@@ -1,0 +1,166 @@
+// pamor bench: time whole primitives (10 steps x 3 priors at batch 2, then the decoder) on random
+// weights, and put the result next to the physical floor measured in the same run (weight bytes
+// streamed per primitive / read bandwidth).
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <thread>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "pamor/diffusion/composer.hpp"
+#include "pamor/io/json.hpp"
+#include "pamor/model/mvae.hpp"
+#include "pamor/model/prior.hpp"
+#include "pamor/nn/simd.hpp"
+#include "random_model.hpp"
+
+namespace pamor::cli {
+namespace {
+
+struct Stats {
+  double min = 0, median = 0, max = 0;
+};
+
+Stats summarize(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return {v.front(), n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]), v.back()};
+}
+
+double now_ms() {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+// Read bandwidth: sums a buffer far larger than the last-level cache, split over `threads`.
+Stats read_bandwidth_gbs(std::size_t threads, std::size_t passes) {
+  const std::size_t n = (std::size_t(512) << 20) / sizeof(float);
+  std::vector<float> buf(n);
+  for (std::size_t i = 0; i < n; ++i) buf[i] = float(i & 1023) * 1e-3f;
+  volatile float sink = 0.0f;
+  const float* data = buf.data();
+  auto sum_range = [data](std::size_t begin, std::size_t end) {
+    using B = xsimd::batch<float>;
+    B a0(0.0f), a1(0.0f), a2(0.0f), a3(0.0f);
+    const std::size_t step = 4 * B::size;
+    const std::size_t blocks = (end - begin) / step;
+    const float* p = data + begin;
+    for (std::size_t b = 0; b < blocks; ++b, p += step) {
+      a0 += B::load_unaligned(p);
+      a1 += B::load_unaligned(p + B::size);
+      a2 += B::load_unaligned(p + 2 * B::size);
+      a3 += B::load_unaligned(p + 3 * B::size);
+    }
+    float s = xsimd::hadd((a0 + a1) + (a2 + a3));
+    const std::size_t tail = (end - begin) % step;
+    for (std::size_t k = 0; k < tail; ++k) s += p[k];
+    return s;
+  };
+  std::vector<double> gbs;
+  for (std::size_t p = 0; p < passes + 1; ++p) {
+    const double t0 = now_ms();
+    if (threads == 1) {
+      sink = sink + sum_range(0, n);
+    } else {
+      std::vector<std::thread> pool;
+      std::vector<float> partial(threads);
+      for (std::size_t t = 0; t < threads; ++t)
+        pool.emplace_back([&, t] { partial[t] = sum_range(n * t / threads, n * (t + 1) / threads); });
+      for (auto& th : pool) th.join();
+      for (float s : partial) sink = sink + s;
+    }
+    const double ms = now_ms() - t0;
+    if (p > 0) gbs.push_back(double(n * sizeof(float)) / (ms * 1e6));  // first pass warms the pages
+  }
+  return summarize(gbs);
+}
+
+template <class Motion> int run_bench(const std::string& preset, Precision precision, std::size_t threads, std::size_t primitives,
+                                      bool json_out) {
+  RandomModelBuilder<Motion> build(20261214, precision);
+  const io::SafeTensors text_file = build.prior("text"), valence_file = build.prior("valence"),
+                        arousal_file = build.prior("arousal"), mvae_file = build.decoder();
+  auto text = std::make_unique<model::TextPrior<Motion>>(text_file);
+  auto valence = std::make_unique<model::ScalarPrior<Motion>>(valence_file);
+  auto arousal = std::make_unique<model::ScalarPrior<Motion>>(arousal_file);
+  auto decoder = std::make_unique<model::MvaeDecoder<Motion>>(mvae_file);
+  const auto abar = text_file.tensor<double>("diffusion.alphas_cumprod");
+  const auto schedule = diffusion::RespacedSchedule::from_alphas_cumprod(abar.data, abar.numel, "benchmark");
+  const diffusion::Composer<Motion> composer(text.get(), valence.get(), arousal.get());
+  auto scratch = std::make_unique<typename diffusion::Composer<Motion>::Scratch>();
+  auto dec_scratch = std::make_unique<typename model::MvaeDecoder<Motion>::Scratch>();
+
+  NormalRng rng(7);
+  std::vector<float> embedding(model::kTextEmbedDim), history(2 * model::kFeatures), z(model::kLatentDim),
+      frames(model::kFutureFrames * model::kFeatures);
+  rng.fill_normal(embedding.data(), embedding.size());
+  rng.fill_normal(history.data(), history.size());
+  const diffusion::Conditions c{embedding.data(), 0.5f, -0.3f};
+  const diffusion::Guidance g{5.0f, 2.0f, 2.0f};
+  auto noise = [&](std::size_t, float* eps) { rng.fill_normal(eps, model::kLatentDim); };
+  auto primitive = [&] {
+    rng.fill_normal(z.data(), z.size());
+    diffusion::sample(composer, schedule, c, g, history.data(), z.data(), noise, *scratch);
+    decoder->decode(z.data(), history.data(), frames.data(), *dec_scratch);
+    std::copy(frames.data() + 6 * model::kFeatures, frames.data() + 8 * model::kFeatures, history.data());
+  };
+
+  for (int w = 0; w < 2; ++w) primitive();
+  std::vector<double> ms;
+  for (std::size_t k = 0; k < primitives; ++k) {
+    const double t0 = now_ms();
+    primitive();
+    ms.push_back(now_ms() - t0);
+  }
+  const Stats t = summarize(ms);
+  const Stats bw = read_bandwidth_gbs(threads, 5);
+  const double bytes = double(model::kSampleSteps) *
+                           double(tensor_bytes(text_file) + tensor_bytes(valence_file) + tensor_bytes(arousal_file)) +
+                       double(tensor_bytes(mvae_file));
+  const double floor_ms = bytes / (bw.median * 1e6);
+  if (json_out) {
+    std::printf("{\"preset\":%s,\"threads\":%zu,\"precision\":%s,\"primitives\":%zu,"
+                "\"ms_per_primitive\":{\"min\":%.3f,\"median\":%.3f,\"max\":%.3f},"
+                "\"weight_bytes_per_primitive\":%.0f,\"read_bandwidth_gbs\":%.3f,"
+                "\"read_bandwidth_gbs_range\":{\"min\":%.3f,\"median\":%.3f,\"max\":%.3f},"
+                "\"floor_ms\":%.3f,\"ratio_to_floor\":%.3f,\"realtime_factor\":%.3f,\"simd\":%s}\n",
+                json::quote(preset).c_str(), threads, json::quote(precision_name(precision)).c_str(), primitives, t.min, t.median,
+                t.max, bytes, bw.median, bw.min, bw.median, bw.max, floor_ms, t.median / floor_ms, 400.0 / t.median,
+                json::quote(xsimd::default_arch::name()).c_str());
+  } else {
+    std::printf("pamor bench: preset %s, %s weights, %zu thread%s, %zu primitives (random weights, every layer its own; SIMD %s)\n",
+                preset.c_str(), precision_name(precision), threads, threads == 1 ? "" : "s", primitives,
+                xsimd::default_arch::name());
+    std::printf("  ms per primitive   min %.1f  median %.1f  max %.1f   real-time factor %.2f (400 ms of motion each)\n", t.min,
+                t.median, t.max, 400.0 / t.median);
+    std::printf("  weights streamed   %.3f GB per primitive, %.1f GB/s achieved at the median\n", bytes / 1e9,
+                bytes / (t.median * 1e6));
+    std::printf("  read bandwidth     min %.1f  median %.1f  max %.1f GB/s, measured in this run\n", bw.min, bw.median, bw.max);
+    std::printf("  floor              %.1f ms per primitive (bytes / median bandwidth): median = %.2f x floor\n", floor_ms,
+                t.median / floor_ms);
+  }
+  return 0;
+}
+
+}  // namespace
+
+int cmd_bench(int argc, char** argv) {
+  const Args args(argc, argv, {"--preset", "--threads", "--precision", "--primitives"}, {"--json"});
+  const std::string preset = args.has("--preset") ? args.str("--preset") : "small";
+  const std::size_t threads = args.has("--threads") ? std::size_t(args.number("--threads", true)) : 1;
+  const std::size_t primitives = args.has("--primitives") ? std::size_t(args.number("--primitives", true)) : 20;
+  Precision precision;
+  try {
+    precision = parse_precision(args.has("--precision") ? args.str("--precision") : "fp32");
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+  if (threads != 1) throw UsageError("--threads: only 1 is supported so far");
+  if (preset == "small") return run_bench<model::SmallPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"));
+  if (preset == "paper") return run_bench<model::PaperPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"));
+  throw UsageError("--preset must be small or paper");
+}
+
+}  // namespace pamor::cli
