@@ -1,0 +1,236 @@
+// The generator a robot loop drives: load a model folder once, set the conditions at any time,
+// and ask for the next 400 ms primitive.
+//
+//   auto gen = pamor::Generator<pamor::model::SmallPreset>::load("weights/pamor-small");
+//   gen->set_prompt("wave right hand");      // not real-time: tokenises and encodes (cached per prompt)
+//   gen->set_valence(0.7f); gen->set_arousal(0.5f);
+//   gen->reset(start_pose);                  // history = standing still at the start pose
+//   for (;;) { const auto& p = gen->next(); /* p.frames: 8 poses at 20 Hz */ }
+//
+// next() allocates nothing, locks nothing and throws nothing: every activation lives in the
+// generator (build it on the heap: it holds a few MiB of buffers), the weights are views into the
+// loaded files, noise comes from a seeded generator. Conditions are plain values read at the next
+// primitive boundary; set them from the same thread that calls next(), or hand a precomputed
+// PromptEmbedding over (encode_prompt() off the control thread, set_prompt_embedding() on it).
+#pragma once
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <string>
+
+#include "pamor/diffusion/composer.hpp"
+#include "pamor/kinematics/forward_kinematics.hpp"
+#include "pamor/model/model_folder.hpp"
+#include "pamor/model/mvae.hpp"
+#include "pamor/model/prior.hpp"
+#include "pamor/model/text_encoder.hpp"
+#include "pamor/motion/features.hpp"
+#include "pamor/text/bpe_tokenizer.hpp"
+#include "pamor/util/random.hpp"
+
+namespace pamor {
+
+/// A unit-norm text embedding: the text prior's condition.
+struct PromptEmbedding {
+  std::array<float, model::kTextEmbedDim> values{};
+};
+
+/// One generated primitive: the next 8 frames at 20 Hz.
+struct Primitive {
+  std::uint64_t index = 0;                                            ///< 0 for the first after reset()
+  std::array<RobotPose<float>, model::kFutureFrames> frames{};         ///< joint angles clamped to the URDF limits
+  std::array<FeatureFrame<float>, model::kFutureFrames> features{};    ///< as decoded, before clamping
+  std::uint32_t clamped_joints = 0;   ///< how many joint values were outside their limits and clamped
+  float valence = 0.0f, arousal = 0.0f;  ///< the commanded values it was generated with
+};
+
+template <class Preset> class Generator {
+ public:
+  using Motion = typename Preset::Motion;
+  using Text = typename Preset::Text;
+
+  struct Options {
+    bool verify_digests = true;     ///< re-hash every file against the manifest
+    std::string tokenizer_merges;   ///< default: <model>/clip_bpe_merges.txt
+  };
+
+  /// Loads and checks a model folder; throws pamor::Error with the file at fault.
+  static std::unique_ptr<Generator> load(const std::string& dir) { return load(dir, Options()); }
+  static std::unique_ptr<Generator> load(const std::string& dir, const Options& options) {
+    return std::unique_ptr<Generator>(new Generator(model::ModelFolder::open(dir, options.verify_digests), options));
+  }
+
+  // --- conditions (read at the next primitive boundary) ------------------------------------------
+
+  /// Tokenises and encodes a prompt (cached), then makes it the condition. Not real-time.
+  void set_prompt(const std::string& prompt) { set_prompt_embedding(encode_prompt(prompt)); }
+
+  /// The embedding of a prompt, from the cache or computed now. Not real-time.
+  const PromptEmbedding& encode_prompt(const std::string& prompt) {
+    auto it = cache_.find(prompt);
+    if (it != cache_.end()) return it->second;
+    if (cache_.size() >= kCacheSize) cache_.clear();
+    const text::TokenizedText ids = tokenizer_.encode(prompt, Text::kContext);
+    PromptEmbedding e;
+    if (!text_encoder_->encode(ids.ids.data(), ids.eot_position, e.values.data(), *text_scratch_))
+      throw Error("prompt '" + prompt + "': the tokenizer produced ids the text encoder cannot take");
+    return cache_.emplace(prompt, e).first->second;
+  }
+
+  void set_prompt_embedding(const PromptEmbedding& e) noexcept { prompt_ = e; }
+
+  /// Valence and arousal are clamped to [-1, 1]; a non-finite value is ignored (returns false).
+  bool set_valence(float v) noexcept { return set_unit(valence_, v); }
+  bool set_arousal(float a) noexcept { return set_unit(arousal_, a); }
+
+  /// Guidance weights, each clamped to [0, 20]; a non-finite weight rejects the whole set.
+  bool set_guidance(const diffusion::Guidance& g) noexcept {
+    if (!std::isfinite(g.text) || !std::isfinite(g.valence) || !std::isfinite(g.arousal)) return false;
+    auto clamp = [](float x) { return std::min(std::max(x, 0.0f), 20.0f); };
+    guidance_ = {clamp(g.text), clamp(g.valence), clamp(g.arousal)};
+    return true;
+  }
+  const diffusion::Guidance& guidance() const noexcept { return guidance_; }
+
+  void set_seed(std::uint64_t seed) noexcept { rng_.reseed(seed); }
+
+  /// Starts a rollout: the history is the robot standing still at `start`, and the heading
+  /// integration continues from its position and yaw.
+  void reset(const RobotPose<float>& start) noexcept {
+    RobotPose<float> pose = start;
+    pose.root_rot.normalize();
+    const Keypoints<float> k = fk_.keypoints(pose);
+    FeatureFrame<float> f;
+    encode_feature_frame(pose, pose, k, k, float(kFeatureFps), f);
+    for (std::size_t h = 0; h < model::kHistoryFrames; ++h) normalizer_.normalize(f.data(), history_.data() + h * model::kFeatures);
+    const YawPitchRoll<float> e = yaw_pitch_roll<float>(pose.root_rot.toRotationMatrix());
+    heading_ = {pose.root_pos.x(), pose.root_pos.y(), e.yaw};
+    next_index_ = 0;
+  }
+
+  /// Continues from two known feature frames (denormalised, e.g. the last two of a recorded clip),
+  /// integrating the heading from `heading` (the pose of the second frame).
+  void reset_from_features(const FeatureFrame<float>& h1, const FeatureFrame<float>& h2, const HeadingState<float>& heading) noexcept {
+    normalizer_.normalize(h1.data(), history_.data());
+    normalizer_.normalize(h2.data(), history_.data() + model::kFeatures);
+    heading_ = heading;
+    next_index_ = 0;
+  }
+
+  /// Generates the next primitive. Real-time: no allocation, no locks, no exceptions.
+  const Primitive& next() noexcept {
+    return next_with_noise([this](std::size_t, float* eps) { rng_.fill_normal(eps, model::kLatentDim); },
+                           [this](float* z) { rng_.fill_normal(z, model::kLatentDim); });
+  }
+
+  /// As next(), with the initial latent and each step's noise supplied (golden tests).
+  template <class StepNoise, class InitialNoise>
+  const Primitive& next_with_noise(StepNoise&& step_noise, InitialNoise&& initial) noexcept {
+    alignas(64) float z[model::kLatentDim];
+    initial(z);
+    diffusion::Conditions c;
+    c.text_embedding = prompt_.values.data();
+    c.valence = valence_;
+    c.arousal = arousal_;
+    diffusion::sample(composer_, schedule_, c, guidance_, history_.data(), z, step_noise, *composer_scratch_);
+    for (float& v : z) v *= normalizer_.latent_scale();
+    alignas(64) float frames[model::kFutureFrames * model::kFeatures];
+    decoder_->decode(z, history_.data(), frames, *decoder_scratch_);
+    std::copy(frames + (model::kFutureFrames - model::kHistoryFrames) * model::kFeatures, frames + model::kFutureFrames * model::kFeatures,
+              history_.begin());
+
+    Primitive& out = primitive_;
+    out.index = next_index_++;
+    out.valence = valence_;
+    out.arousal = arousal_;
+    out.clamped_joints = 0;
+    for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
+      normalizer_.denormalize(frames + r * model::kFeatures, out.features[r].data());
+      decode_feature_frame(out.features[r], heading_, out.frames[r]);
+      for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
+        const float lo = float(g1::kJoints[j].lower), hi = float(g1::kJoints[j].upper);
+        float& q = out.frames[r].q[j];
+        if (!(q >= lo && q <= hi)) {
+          ++out.clamped_joints;
+          q = std::isnan(q) ? 0.0f : std::min(std::max(q, lo), hi);
+        }
+      }
+    }
+    return out;
+  }
+
+  const model::ModelFolder& model_folder() const noexcept { return folder_; }
+  const affect::VaStats& va_stats() const noexcept { return folder_.va_stats; }
+  bool has_prior(model::Condition c) const noexcept {
+    return c == model::Condition::text || (c == model::Condition::valence ? bool(valence_prior_) : bool(arousal_prior_));
+  }
+  float valence() const noexcept { return valence_; }
+  float arousal() const noexcept { return arousal_; }
+
+ private:
+  static constexpr std::size_t kCacheSize = 256;
+
+  Generator(model::ModelFolder folder, const Options& options)
+      : folder_(std::move(folder)),
+        tokenizer_(text::BpeTokenizer::from_file(options.tokenizer_merges.empty() ? folder_.dir + "/clip_bpe_merges.txt"
+                                                                             : options.tokenizer_merges)) {
+    model::check_mvae_config<Motion>(folder_.mvae);
+    model::check_text_encoder_config<Text>(folder_.text_encoder);
+    model::check_prior_config<Motion>(folder_.prior_text, model::Condition::text);
+    normalizer_ = model::FeatureNormalizer(folder_.mvae);
+    decoder_ = std::make_unique<model::MvaeDecoder<Motion>>(folder_.mvae);
+    text_encoder_ = std::make_unique<model::TextEncoder<Text>>(folder_.text_encoder);
+    text_prior_ = std::make_unique<model::TextPrior<Motion>>(folder_.prior_text);
+    if (folder_.prior_valence) {
+      model::check_prior_config<Motion>(*folder_.prior_valence, model::Condition::valence);
+      valence_prior_ = std::make_unique<model::ScalarPrior<Motion>>(*folder_.prior_valence);
+    }
+    if (folder_.prior_arousal) {
+      model::check_prior_config<Motion>(*folder_.prior_arousal, model::Condition::arousal);
+      arousal_prior_ = std::make_unique<model::ScalarPrior<Motion>>(*folder_.prior_arousal);
+    }
+    schedule_ = folder_.schedule();
+    composer_ = diffusion::Composer<Motion>(text_prior_.get(), valence_prior_.get(), arousal_prior_.get());
+    guidance_ = folder_.default_guidance;
+    composer_scratch_ = std::make_unique<typename diffusion::Composer<Motion>::Scratch>();
+    decoder_scratch_ = std::make_unique<typename model::MvaeDecoder<Motion>::Scratch>();
+    text_scratch_ = std::make_unique<typename model::TextEncoder<Text>::Scratch>();
+    set_prompt("");
+    reset(RobotPose<float>{Vec3<float>(0.0f, 0.0f, 0.793f), Quat<float>::Identity(), {}});
+  }
+
+  static bool set_unit(float& target, float v) noexcept {
+    if (!std::isfinite(v)) return false;
+    target = std::min(std::max(v, -1.0f), 1.0f);
+    return true;
+  }
+
+  model::ModelFolder folder_;
+  text::BpeTokenizer tokenizer_;
+  model::FeatureNormalizer normalizer_;
+  std::unique_ptr<model::MvaeDecoder<Motion>> decoder_;
+  std::unique_ptr<model::TextEncoder<Text>> text_encoder_;
+  std::unique_ptr<model::TextPrior<Motion>> text_prior_;
+  std::unique_ptr<model::ScalarPrior<Motion>> valence_prior_, arousal_prior_;
+  diffusion::RespacedSchedule schedule_;
+  diffusion::Composer<Motion> composer_;
+  std::unique_ptr<typename diffusion::Composer<Motion>::Scratch> composer_scratch_;
+  std::unique_ptr<typename model::MvaeDecoder<Motion>::Scratch> decoder_scratch_;
+  std::unique_ptr<typename model::TextEncoder<Text>::Scratch> text_scratch_;
+  G1Kinematics<float> fk_;
+  NormalRng rng_{0};
+  std::map<std::string, PromptEmbedding> cache_;
+
+  PromptEmbedding prompt_;
+  float valence_ = 0.0f, arousal_ = 0.0f;
+  diffusion::Guidance guidance_;
+  std::array<float, model::kHistoryFrames * model::kFeatures> history_{};
+  HeadingState<float> heading_;
+  std::uint64_t next_index_ = 0;
+  Primitive primitive_;
+};
+
+}  // namespace pamor

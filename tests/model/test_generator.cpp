@@ -1,0 +1,235 @@
+// The Generator a robot loop drives: the whole pipeline (tokenizer, text encoder, composed
+// sampler, decoder, feature decoding) against the PyTorch rollout; no allocation per primitive;
+// determinism; safe clamping of live commands; and the loader's refusal of damaged model folders.
+#define EIGEN_RUNTIME_NO_MALLOC
+#include "../support/counting_allocator.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "pamor/generator.hpp"
+#include "pamor/io/json.hpp"
+
+namespace {
+
+using namespace pamor;
+
+const std::string kMerges = std::string(PAMOR_ASSETS_DIR) + "/text/clip_bpe_merges.txt";
+std::string model_dir(const char* preset) { return std::string(PAMOR_GOLDEN_DIR) + "/" + preset; }
+
+template <class Preset> std::unique_ptr<Generator<Preset>> open(const std::string& dir) {
+  typename Generator<Preset>::Options o;
+  o.tokenizer_merges = kMerges;
+  return Generator<Preset>::load(dir, o);
+}
+
+double relative_error(const float* got, const double* want, std::size_t n) {
+  double diff = 0, scale = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    diff = std::max(diff, std::abs(double(got[i]) - want[i]));
+    scale = std::max(scale, std::abs(want[i]));
+  }
+  return diff / std::max(scale, 1e-12);
+}
+
+template <class Preset> void golden_rollout(const char* preset) {
+  const io::SafeTensors g = io::SafeTensors::load(std::string(PAMOR_GOLDEN_DIR) + "/" + preset + "-golden.safetensors");
+  auto gen = open<Preset>(model_dir(preset));
+  auto G = [&](const char* name) { return g.tensor<double>(name).data; };
+
+  // The prompts, through the C++ tokenizer and text encoder, give the reference's embeddings.
+  const json::Value prompts = json::parse(g.metadata("prompts"), "golden prompts");
+  for (std::size_t p = 0; p < prompts.as_array().size(); ++p) {
+    const PromptEmbedding& e = gen->encode_prompt(prompts.as_array()[p].as_string());
+    EXPECT_LT(relative_error(e.values.data(), G("text.embedding") + p * 512, 512), 1e-4) << prompts.as_array()[p].as_string();
+  }
+
+  const double* l = G("rollout.guidance");
+  ASSERT_TRUE(gen->set_guidance({float(l[0]), float(l[1]), float(l[2])}));
+  const model::FeatureNormalizer norm(gen->model_folder().mvae);
+  FeatureFrame<float> h[2];
+  for (int r = 0; r < 2; ++r) {
+    float x[model::kFeatures];
+    for (std::size_t i = 0; i < model::kFeatures; ++i) x[i] = float(G("rollout.history")[std::size_t(r) * model::kFeatures + i]);
+    norm.denormalize(x, h[r].data());
+  }
+  gen->reset_from_features(h[0], h[1], HeadingState<float>{});
+  for (std::size_t p = 0; p < 3; ++p) {
+    PromptEmbedding e;
+    for (std::size_t i = 0; i < 512; ++i) e.values[i] = float(G("rollout.text_embedding")[p * 512 + i]);
+    gen->set_prompt_embedding(e);
+    gen->set_valence(float(G("rollout.valence")[p]));
+    gen->set_arousal(float(G("rollout.arousal")[p]));
+    const double* eps = G("rollout.eps") + p * 10 * model::kLatentDim;
+    const double* z_T = G("rollout.z_T") + p * model::kLatentDim;
+    const Primitive& out = gen->next_with_noise(
+        [&](std::size_t k, float* o) {
+          for (std::size_t i = 0; i < model::kLatentDim; ++i) o[i] = float(eps[k * model::kLatentDim + i]);
+        },
+        [&](float* z) {
+          for (std::size_t i = 0; i < model::kLatentDim; ++i) z[i] = float(z_T[i]);
+        });
+    EXPECT_EQ(out.index, p);
+    for (std::size_t r = 0; r < model::kFutureFrames; ++r)
+      EXPECT_LT(relative_error(out.features[r].data(), G("rollout.frames") + (p * 8 + r) * model::kFeatures, model::kFeatures), 1e-4)
+          << preset << " primitive " << p << " frame " << r;
+  }
+}
+
+TEST(Generator, MatchesTheReferenceRolloutTiny) { golden_rollout<model::TinyPreset>("tiny"); }
+TEST(Generator, MatchesTheReferenceRolloutSmall) { golden_rollout<model::SmallPreset>("small"); }
+
+TEST(Generator, NoAllocationPerPrimitive) {
+  auto gen = open<model::SmallPreset>(model_dir("small"));
+  gen->set_prompt("wave right hand");
+  gen->set_seed(3);
+  gen->reset(RobotPose<float>{});
+  gen->next();  // warm-up outside the scope
+  long allocations = 0;
+  {
+    test::NoAllocationScope scope;
+    for (int i = 0; i < 5; ++i) {
+      gen->set_valence(0.1f * float(i));
+      gen->set_arousal(-0.1f * float(i));
+      gen->next();
+    }
+    allocations = scope.count();
+  }
+  EXPECT_EQ(allocations, 0);
+#ifndef PAMOR_COUNTS_MALLOC
+  std::printf("note: malloc itself is not counted in this build (AddressSanitizer owns it); operator new is\n");
+#endif
+}
+
+TEST(Generator, SameSeedSameOutputBitForBit) {
+  auto a = open<model::TinyPreset>(model_dir("tiny"));
+  auto b = open<model::TinyPreset>(model_dir("tiny"));
+  for (auto* g : {a.get(), b.get()}) {
+    g->set_prompt("bow");
+    g->set_valence(-0.4f);
+    g->set_seed(1234);
+    RobotPose<float> start;
+    start.root_pos = {1.0f, 2.0f, 0.79f};
+    g->reset(start);
+  }
+  for (int p = 0; p < 3; ++p) {
+    const Primitive& x = a->next();
+    const Primitive& y = b->next();
+    EXPECT_EQ(std::memcmp(x.features.data(), y.features.data(), sizeof x.features), 0) << p;
+    for (std::size_t r = 0; r < 8; ++r) {
+      EXPECT_EQ(x.frames[r].root_pos, y.frames[r].root_pos);
+      EXPECT_EQ(std::memcmp(x.frames[r].q.data(), y.frames[r].q.data(), sizeof x.frames[r].q), 0);
+    }
+  }
+  // A different seed gives a different primitive.
+  a->set_seed(1);
+  b->set_seed(2);
+  EXPECT_NE(std::memcmp(a->next().features.data(), b->next().features.data(), sizeof(a->next().features)), 0);
+}
+
+TEST(Generator, LiveCommandsAreClampedOrRefused) {
+  auto gen = open<model::TinyPreset>(model_dir("tiny"));
+  EXPECT_TRUE(gen->set_valence(3.0f));
+  EXPECT_EQ(gen->valence(), 1.0f);
+  EXPECT_TRUE(gen->set_arousal(-7.0f));
+  EXPECT_EQ(gen->arousal(), -1.0f);
+  EXPECT_FALSE(gen->set_valence(std::nanf("")));
+  EXPECT_EQ(gen->valence(), 1.0f);
+  EXPECT_FALSE(gen->set_arousal(INFINITY));
+  EXPECT_FALSE(gen->set_guidance({NAN, 1.0f, 1.0f}));
+  EXPECT_TRUE(gen->set_guidance({50.0f, -1.0f, 2.0f}));
+  EXPECT_EQ(gen->guidance().text, 20.0f);
+  EXPECT_EQ(gen->guidance().valence, 0.0f);
+  // Output joint angles are always inside the URDF limits.
+  gen->set_prompt("jump");
+  gen->reset(RobotPose<float>{});
+  for (int p = 0; p < 3; ++p) {
+    const Primitive& out = gen->next();
+    for (const auto& f : out.frames)
+      for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
+        EXPECT_GE(f.q[j], float(g1::kJoints[j].lower));
+        EXPECT_LE(f.q[j], float(g1::kJoints[j].upper));
+      }
+  }
+  EXPECT_THROW(gen->set_prompt(std::string("caf\xC3", 4)), Error);  // invalid UTF-8 is a clear error
+}
+
+// Damaged model folders are refused with the file named; nothing is half-loaded.
+class DamagedModel : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    char tmpl[] = "/tmp/pamor_model_XXXXXX";
+    dir_ = mkdtemp(tmpl);
+    ASSERT_EQ(std::system(("cp " + model_dir("tiny") + "/* " + dir_).c_str()), 0);
+  }
+  void TearDown() override { std::system(("rm -rf " + dir_).c_str()); }
+  std::string error() {
+    try {
+      open<model::TinyPreset>(dir_);
+    } catch (const Error& e) {
+      return e.what();
+    }
+    return "";
+  }
+  std::string read(const std::string& name) {
+    std::ifstream in(dir_ + "/" + name, std::ios::binary);
+    std::stringstream s;
+    s << in.rdbuf();
+    return s.str();
+  }
+  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ + "/" + name, std::ios::binary) << text; }
+  std::string dir_;
+};
+
+TEST_F(DamagedModel, FlippedByteFailsTheDigest) {
+  std::string bytes = read("prior_text.safetensors");
+  bytes[bytes.size() / 2] = char(bytes[bytes.size() / 2] ^ 0x10);
+  write("prior_text.safetensors", bytes);
+  EXPECT_NE(error().find("prior_text.safetensors: SHA-256 does not match"), std::string::npos) << error();
+}
+
+TEST_F(DamagedModel, MissingAndMalformedManifest) {
+  std::remove((dir_ + "/manifest.json").c_str());
+  EXPECT_NE(error().find("manifest.json: cannot open"), std::string::npos) << error();
+  write("manifest.json", "{\"format\": \"pamor\", ");
+  EXPECT_NE(error().find("manifest.json"), std::string::npos) << error();
+}
+
+TEST_F(DamagedModel, WrongPresetIsNamed) {
+  typename Generator<model::SmallPreset>::Options o;
+  o.tokenizer_merges = kMerges;
+  try {
+    Generator<model::SmallPreset>::load(dir_, o);
+    FAIL() << "a tiny model loaded as small";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("this build expects 256"), std::string::npos) << e.what();
+  }
+}
+
+TEST_F(DamagedModel, PathsOutsideTheFolderAreRefused) {
+  std::string m = read("manifest.json");
+  const std::string from = "\"mvae\": \"mvae.safetensors\"";
+  ASSERT_NE(m.find(from), std::string::npos);
+  m.replace(m.find(from), from.size(), "\"mvae\": \"../mvae.safetensors\"");
+  write("manifest.json", m);
+  EXPECT_NE(error().find("is not a plain file name"), std::string::npos) << error();
+}
+
+TEST_F(DamagedModel, AffectPriorsAreOptional) {
+  std::string m = read("manifest.json");
+  const std::string line = "\"valence\": \"prior_valence.safetensors\",";
+  ASSERT_NE(m.find(line), std::string::npos);
+  m.erase(m.find(line), line.size());
+  write("manifest.json", m);
+  auto gen = open<model::TinyPreset>(dir_);
+  EXPECT_FALSE(gen->has_prior(model::Condition::valence));
+  EXPECT_TRUE(gen->has_prior(model::Condition::arousal));
+  gen->reset(RobotPose<float>{});
+  EXPECT_EQ(gen->next().index, 0u);
+}
+
+}  // namespace
