@@ -16,7 +16,10 @@ different Unicode databases, so each table is taken from the one the reference u
     for the final-sigma rule, measured through lower() itself);
   * html (unescape): html.entities.html5 and html's tables of invalid character references.
 
-Run with Debian's interpreter (it has python3-regex):  /usr/bin/python3 tools/gen_unicode_tables.py
+Run with Debian's interpreter (it has python3-regex):
+  /usr/bin/python3 tools/gen_unicode_tables.py [--check]
+  --check  only compare the committed headers with what this Python makes (exit 1 if they differ;
+           77 = skipped when this Python or regex is not the one the headers were made with)
 """
 import html
 import html.entities
@@ -25,7 +28,11 @@ import re
 import sys
 import unicodedata
 
-import regex
+try:
+    import regex
+except ImportError:
+    print("skipped: the regex module (python3-regex) is missing")
+    sys.exit(77)
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 OUT_DIR = os.path.join(ROOT, "include", "pamor", "text")
@@ -65,36 +72,39 @@ def emit_pairs(name, pairs, doc):
 
 def unicode_tables() -> str:
     flags = regex.IGNORECASE
-    letter_re = regex.compile(r"[\p{L}]", flags)
-    number_re = regex.compile(r"[\p{N}]", flags)
-    other_re = regex.compile(r"[^\s\p{L}\p{N}]", flags)
-    ascii_letter_re = regex.compile(r"[a-z]", flags)
-    letters, numbers, skipped, folds = [], [], [], []
-    for cp in CODE_POINTS:
-        c = chr(cp)
-        is_l = letter_re.fullmatch(c) is not None
-        is_n = number_re.fullmatch(c) is not None
-        is_o = other_re.fullmatch(c) is not None
-        if is_l + is_n + is_o > 1:
-            raise SystemExit(f"U+{cp:04X} is in two pre-token classes")
-        if is_l:
-            letters.append(cp)
-        elif is_n:
-            numbers.append(cp)
-        elif not is_o:
-            skipped.append(cp)
-        if cp >= 0x80 and ascii_letter_re.fullmatch(c):
-            target = [a for a in "abcdefghijklmnopqrstuvwxyz" if regex.fullmatch(a, c, flags)]
-            if len(target) != 1:
-                raise SystemExit(f"U+{cp:04X} folds to {target}")
-            folds.append((cp, ord(target[0])))
+    everything = "".join(chr(cp) for cp in CODE_POINTS)  # classes are per character: scan once
+
+    def matching(pattern, compiled=None):
+        found = []
+        for m in (compiled or regex.compile(pattern, flags)).finditer(everything):
+            found.extend(CODE_POINTS[m.start() : m.end()])
+        return found
+
+    letters = matching(r"[\p{L}]+")
+    numbers = matching(r"[\p{N}]+")
+    others = matching(r"[^\s\p{L}\p{N}]+")
+    if set(letters) & set(numbers) or (set(letters) | set(numbers)) & set(others):
+        raise SystemExit("a code point is in two pre-token classes")
+    taken = set(letters) | set(numbers) | set(others)
+    skipped = [cp for cp in CODE_POINTS if cp not in taken]
+    folds = []
+    for cp in matching(r"[a-z]+"):
+        if cp < 0x80:
+            continue
+        target = [a for a in "abcdefghijklmnopqrstuvwxyz" if regex.fullmatch(a, chr(cp), flags)]
+        if len(target) != 1:
+            raise SystemExit(f"U+{cp:04X} folds to {target}")
+        folds.append((cp, ord(target[0])))
     for lit in "<|>'":
-        extra = [cp for cp in CODE_POINTS if cp != ord(lit) and regex.fullmatch(regex.escape(lit), chr(cp), flags)]
+        extra = [cp for cp in matching(regex.escape(lit) + "+") if cp != ord(lit)]
         if extra:
             raise SystemExit(f"{lit!r} matches {extra} under IGNORECASE; the C++ scanner assumes none")
 
     spaces = [cp for cp in CODE_POINTS if chr(cp).isspace()]
-    if any((re.fullmatch(r"\s", chr(cp)) is not None) != chr(cp).isspace() for cp in CODE_POINTS):
+    re_spaces = []
+    for m in re.finditer(r"\s+", everything):
+        re_spaces.extend(CODE_POINTS[m.start() : m.end()])
+    if re_spaces != spaces:
         raise SystemExit("re's \\s differs from str.isspace(); the C++ clean-up assumes they agree")
     lower_1, lower_n = [], []
     for cp in CODE_POINTS:
@@ -187,6 +197,20 @@ def html_tables() -> str:
 
 
 def main() -> int:
+    if "--check" in sys.argv[1:]:
+        with open(os.path.join(OUT_DIR, "unicode_tables.hpp"), encoding="ascii") as f:
+            head = f.read(400)
+        made_with = f"// Python {sys.version.split()[0]}, unicodedata (Unicode) {unicodedata.unidata_version}"
+        if made_with not in head or f"regex module {regex.__version__} " not in head:
+            print("skipped: the headers were made with another Python or regex module")
+            return 77
+        differ = []
+        for name, text in (("unicode_tables.hpp", unicode_tables()), ("html_entities.hpp", html_tables())):
+            with open(os.path.join(OUT_DIR, name), encoding="ascii") as f:
+                if f.read() != text:
+                    differ.append(name)
+        print("tables up to date" if not differ else f"DIFFER: {differ}")
+        return 1 if differ else 0
     for name, text in (("unicode_tables.hpp", unicode_tables()), ("html_entities.hpp", html_tables())):
         path = os.path.join(OUT_DIR, name)
         with open(path, "w", encoding="ascii") as f:

@@ -2,7 +2,9 @@
 """Writes tests/text/data/token_golden.json: token ids from the Python reference tokenizer
 (training/pamor_train/tokenizer.py, with the `regex` module) for the C++ tokenizer's tests.
 
-  /usr/bin/python3 tests/text/make_token_golden.py
+  /usr/bin/python3 tests/text/make_token_golden.py [--check]
+  --check  only compare the committed file with what the reference gives now (exit 1 if they
+           differ, 77 = skipped if numpy or the regex module is missing)
 
 Sections:
   cases     prompts -> tokenize(text, 77) row (without the trailing 0 padding)
@@ -19,6 +21,13 @@ import sys
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.normpath(os.path.join(HERE, "..", ".."))
 sys.path.insert(0, os.path.join(ROOT, "training"))
+
+try:
+    import numpy  # noqa: F401  (the reference needs it)
+    import regex  # noqa: F401
+except ImportError as e:
+    print(f"skipped: {e}")
+    sys.exit(77)
 
 from pamor_train import tokenizer  # noqa: E402
 
@@ -135,6 +144,14 @@ def main() -> int:
         "bytes": byte_cases,
     }
     path = os.path.join(HERE, "data", "token_golden.json")
+    if "--check" in sys.argv[1:]:
+        with open(path, encoding="utf-8") as f:
+            committed = json.load(f)
+        committed.pop("python", None)
+        doc.pop("python", None)
+        same = committed == doc
+        print(f"{path}: {'matches the reference' if same else 'DIFFERS from the reference'}")
+        return 0 if same else 1
     with open(path, "w", encoding="utf-8") as f:
         json.dump(doc, f, ensure_ascii=True, separators=(",", ":"))
         f.write("\n")

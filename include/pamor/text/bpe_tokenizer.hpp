@@ -18,10 +18,8 @@
 // encode(): clean_text() (text_clean.hpp), pre-tokenise (pre_tokenize.hpp), map each
 // pre-token's UTF-8 bytes through the byte table and merge by rank. A pre-token that is exactly
 // "<|startoftext|>" or "<|endoftext|>" is that special id (as in the reference). The merging is the
-// reference's (repeatedly merge every occurrence of the best-ranked adjacent pair); when the merges
-// are in training order (every pair ranks after the merges that create its symbols, checked at
-// load; true of CLIP's) the same result is computed with a priority queue in O(n log n) per word,
-// so a huge one-word prompt cannot stall. encode() throws only for invalid UTF-8 under
+// reference's (repeatedly merge every occurrence of the best-ranked adjacent pair), computed for long
+// words without rescanning them each round, so a huge one-word prompt cannot stall. encode() throws only for invalid UTF-8 under
 // Utf8Errors::strict and for context == 0 (and std::bad_alloc).
 #pragma once
 
@@ -30,9 +28,8 @@
 #include <cstddef>
 #include <cstdint>
 #include <fstream>
-#include <functional>
 #include <iterator>
-#include <queue>
+#include <map>
 #include <sstream>
 #include <string>
 #include <string_view>
@@ -99,6 +96,8 @@ class BpeTokenizer {
   static constexpr std::size_t kNumMerges = 48894;  // 49152 - 256 - 2
   static constexpr std::size_t kVocabSize = 512 + kNumMerges + 2;
   static constexpr std::size_t kDefaultContext = 77;
+  /// Words of at most this many bytes are merged with the reference's loop (cheapest when short).
+  static constexpr std::size_t kShortWord = 24;
 
   /// Reads the plain merges file at `path`.
   static BpeTokenizer from_file(const std::string& path, BpeTokenizerOptions options = {}) {
@@ -122,8 +121,6 @@ class BpeTokenizer {
   std::size_t vocab_size() const noexcept { return id_to_string_.size(); }
   std::int32_t sot_id() const noexcept { return sot_; }
   std::int32_t eot_id() const noexcept { return eot_; }
-  /// Whether words are merged with the priority queue (merges in training order).
-  bool uses_priority_queue() const noexcept { return use_heap_; }
   /// The vocabulary string of `id` (byte-mapped characters, "</w>" ending a word), or "".
   std::string token_string(std::int32_t id) const {
     return id >= 0 && std::size_t(id) < id_to_string_.size() ? id_to_string_[std::size_t(id)] : std::string();
@@ -180,7 +177,7 @@ class BpeTokenizer {
     std::vector<std::int32_t> parts(bytes.size());
     for (std::size_t i = 0; i + 1 < bytes.size(); ++i) parts[i] = base_id_[static_cast<std::uint8_t>(bytes[i])];
     parts.back() = base_end_id_[static_cast<std::uint8_t>(bytes.back())];
-    if (use_heap_ && options_.algorithm == BpeAlgorithm::automatic) merge_with_queue(parts);
+    if (options_.algorithm == BpeAlgorithm::automatic && parts.size() > kShortWord) merge_by_rounds(parts);
     else merge_reference(parts);
     out.insert(out.end(), parts.begin(), parts.end());
     if (options_.cache_words) {
@@ -247,48 +244,54 @@ class BpeTokenizer {
     }
   }
 
-  // Same result when merges are in training order: then merging never creates a pair ranked
-  // before the current one, so taking pairs by (rank, position) and skipping stale entries visits
-  // the reference's rounds in order, each left to right.
-  void merge_with_queue(std::vector<std::int32_t>& parts) const {
+  // The reference's rounds without rescanning the word: every adjacent pair that is a merge is
+  // filed under its rank when it forms; a round takes the lowest rank filed, and visits its
+  // positions left to right, skipping any whose pair has changed since. A round never forms a
+  // pair of its own rank (the merged symbol is longer than both halves), so the bucket is complete
+  // when the round starts; the next lowest filed rank is the reference's next best pair. Cost:
+  // O(n log n) per word instead of the reference's O(n) per round.
+  void merge_by_rounds(std::vector<std::int32_t>& parts) const {
     const std::size_t n = parts.size();
     if (n < 2) return;
-    if (n >= 0xFFFFFFFFu) {
+    constexpr std::uint32_t kNone = 0xFFFFFFFFu;
+    if (n >= kNone) {
       merge_reference(parts);
       return;
     }
-    struct Entry {
-      std::int32_t rank;
-      std::uint32_t left;
-      std::int32_t a, b;
-      bool operator>(const Entry& o) const noexcept { return rank != o.rank ? rank > o.rank : left > o.left; }
-    };
-    constexpr std::uint32_t kNone = 0xFFFFFFFFu;
     std::vector<std::uint32_t> prev(n), next(n);
     for (std::size_t i = 0; i < n; ++i) {
       prev[i] = i == 0 ? kNone : std::uint32_t(i - 1);
       next[i] = i + 1 == n ? kNone : std::uint32_t(i + 1);
     }
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> queue;
-    const auto push = [&](std::uint32_t left) {
+    std::vector<char> alive(n, 1);
+    std::map<std::int32_t, std::vector<std::uint32_t>> filed;  // rank -> left positions
+    const auto file = [&](std::uint32_t left) {
       if (left == kNone || next[left] == kNone) return;
-      const std::int32_t a = parts[left], b = parts[next[left]];
-      if (const Merge* m = find_pair(a, b)) queue.push(Entry{m->rank, left, a, b});
+      if (const Merge* m = find_pair(parts[left], parts[next[left]])) filed[m->rank].push_back(left);
     };
-    for (std::size_t i = 0; i + 1 < n; ++i) push(std::uint32_t(i));
-    std::vector<bool> alive(n, true);
-    while (!queue.empty()) {
-      const Entry e = queue.top();
-      queue.pop();
-      const std::uint32_t right = next[e.left];
-      if (!alive[e.left] || right == kNone || parts[e.left] != e.a || parts[right] != e.b) continue;
-      const Merge* m = find_pair(e.a, e.b);
-      parts[e.left] = m->merged;
-      alive[right] = false;
-      next[e.left] = next[right];
-      if (next[right] != kNone) prev[next[right]] = e.left;
-      push(prev[e.left]);
-      push(e.left);
+    for (std::size_t i = 0; i + 1 < n; ++i) file(std::uint32_t(i));
+    std::vector<std::uint32_t> round;
+    while (!filed.empty()) {
+      const auto first = filed.begin();
+      const std::int32_t rank = first->first;
+      round.swap(first->second);
+      filed.erase(first);
+      std::sort(round.begin(), round.end());
+      round.erase(std::unique(round.begin(), round.end()), round.end());
+      for (const std::uint32_t left : round) {
+        if (!alive[left]) continue;
+        const std::uint32_t right = next[left];
+        if (right == kNone) continue;
+        const Merge* m = find_pair(parts[left], parts[right]);
+        if (!m || m->rank != rank) continue;  // this pair changed since it was filed
+        parts[left] = m->merged;
+        alive[right] = 0;
+        next[left] = next[right];
+        if (next[right] != kNone) prev[next[right]] = left;
+        file(prev[left]);
+        file(left);
+      }
+      round.clear();
     }
     std::size_t k = 0;
     for (std::uint32_t i = 0; i != kNone; i = next[i]) parts[k++] = parts[i];
@@ -389,17 +392,6 @@ class BpeTokenizer {
       if (a < 0 || b < 0) continue;  // a symbol no word can hold: the pair never occurs
       pairs_[pair_key(a, b)] = Merge{std::int32_t(r), id_of(merges[r].first + merges[r].second)};  // last wins
     }
-    // Training order: every pair ranks after each merge that creates one of its symbols.
-    std::vector<std::int32_t> created(id_to_string_.size(), -1);
-    for (const auto& kv : pairs_) {
-      std::int32_t& c = created[std::size_t(kv.second.merged)];
-      c = std::max(c, kv.second.rank);
-    }
-    use_heap_ = true;
-    for (const auto& kv : pairs_) {
-      const auto a = std::size_t(kv.first >> 32), b = std::size_t(kv.first & 0xFFFFFFFFu);
-      if (created[a] >= kv.second.rank || created[b] >= kv.second.rank) use_heap_ = false;
-    }
     cache_.clear();
   }
 
@@ -409,7 +401,6 @@ class BpeTokenizer {
   std::array<std::int32_t, 256> base_id_{};
   std::array<std::int32_t, 256> base_end_id_{};
   std::int32_t sot_ = 0, eot_ = 0;
-  bool use_heap_ = false;
   mutable std::unordered_map<std::string, std::vector<std::int32_t>> cache_;
 };
 
