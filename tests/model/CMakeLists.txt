@@ -15,6 +15,13 @@ foreach(preset tiny small)
     ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
 endforeach()
 
+# The paper preset, for one composed denoising step (three 17.8 M-parameter priors).
+add_test(NAME model_golden_paper_step
+  COMMAND ${PAMOR_PYTHON} -m pamor_train.golden_step --preset paper --out-dir ${golden_dir}/paper-step
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/training)
+set_tests_properties(model_golden_paper_step PROPERTIES FIXTURES_SETUP model_golden
+  ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
+
 add_executable(test_model_parity test_model_parity.cpp)
 target_link_libraries(test_model_parity PRIVATE pamor::core GTest::gtest_main)
 target_compile_definitions(test_model_parity PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}")

@@ -267,3 +267,57 @@ TYPED_TEST(ModelParity, GuidanceThatSkipsPriors) {
 }
 
 }  // namespace
+
+namespace {
+
+// The paper preset (d 512, 8 layers): one full composed denoising step, all three priors at batch 2.
+TEST(PaperPresetParity, OneComposedDenoisingStep) {
+  using Motion = model::PaperPreset::Motion;
+  const std::string dir = std::string(PAMOR_GOLDEN_DIR) + "/paper-step";
+  const io::SafeTensors g = io::SafeTensors::load(dir + "/step-golden.safetensors");
+  auto G = [&](const char* name) { return g.tensor<double>(name).data; };
+  const io::SafeTensors text_file = io::SafeTensors::load(dir + "/prior_text.safetensors");
+  const io::SafeTensors valence_file = io::SafeTensors::load(dir + "/prior_valence.safetensors");
+  const io::SafeTensors arousal_file = io::SafeTensors::load(dir + "/prior_arousal.safetensors");
+  model::check_prior_config<Motion>(text_file, model::Condition::text);
+  auto text = std::make_unique<model::TextPrior<Motion>>(text_file);
+  auto valence = std::make_unique<model::ScalarPrior<Motion>>(valence_file);
+  auto arousal = std::make_unique<model::ScalarPrior<Motion>>(arousal_file);
+  const auto abar = text_file.tensor<double>("diffusion.alphas_cumprod");
+  const auto schedule = diffusion::RespacedSchedule::from_alphas_cumprod(abar.data, abar.numel, text_file.source());
+
+  const auto embedding = to_float(G("input.text_embedding"), model::kTextEmbedDim);
+  const auto history = to_float(G("input.history"), 2 * kFeatures);
+  const auto z_t = to_float(G("input.z_t"), kLatentDim);
+  const float v = float(G("input.valence")[0]), a = float(G("input.arousal")[0]);
+  const int step = int(g.tensor<std::int64_t>("input.step").data[0]);
+  const std::size_t k = std::size_t(g.tensor<std::int64_t>("input.k").data[0]);
+  ASSERT_EQ(schedule.timesteps[k], step);
+
+  auto scratch = std::make_unique<model::PriorScratch<Motion, 2>>();
+  float out[2 * kLatentDim];
+  text->predict_pair(embedding.data(), step, history.data(), z_t.data(), out, *scratch);
+  EXPECT_LT(relative_error(out, G("prior.text.output"), 2 * kLatentDim), kTolerance);
+  valence->predict_pair(&v, step, history.data(), z_t.data(), out, *scratch);
+  EXPECT_LT(relative_error(out, G("prior.valence.output"), 2 * kLatentDim), kTolerance);
+  arousal->predict_pair(&a, step, history.data(), z_t.data(), out, *scratch);
+  EXPECT_LT(relative_error(out, G("prior.arousal.output"), 2 * kLatentDim), kTolerance);
+
+  const diffusion::Composer<Motion> composer(text.get(), valence.get(), arousal.get());
+  auto cs = std::make_unique<diffusion::Composer<Motion>::Scratch>();
+  const double* l = G("guidance");
+  const diffusion::Guidance guidance{float(l[0]), float(l[1]), float(l[2])};
+  float z0[kLatentDim];
+  const diffusion::StepCalls calls = composer.compose({embedding.data(), v, a}, guidance, step, history.data(), z_t.data(), z0, *cs);
+  EXPECT_EQ(calls.text_batch, 2);
+  EXPECT_EQ(calls.valence_batch, 2);
+  EXPECT_EQ(calls.arousal_batch, 2);
+  EXPECT_LT(relative_error(z0, G("z0_hat"), kLatentDim), kTolerance);
+  const auto eps = to_float(G("input.eps"), kLatentDim);
+  float z_next[kLatentDim];
+  for (std::size_t i = 0; i < kLatentDim; ++i)
+    z_next[i] = float(schedule.coef_x0[k]) * z0[i] + float(schedule.coef_xt[k]) * z_t[i] + float(schedule.sigma[k]) * eps[i];
+  EXPECT_LT(relative_error(z_next, G("z_next"), kLatentDim), kTolerance);
+}
+
+}  // namespace
