@@ -137,6 +137,8 @@ TEST(LinearFormats, PaperSizesAllRowCounts) {
   check_random<1, 1, 512>(6);      // the scalar condition
   check_random<4, 128, 512>(7);
   check_random<77, 96, 40>(8);     // a CLIP-length sequence: several row groups
+  check_random<8, 512, 69>(9);     // the decoder's head: an odd output count (a lone last weight row)
+  check_random<3, 7, 1>(10);       // a single output, an input shorter than one vector
 }
 
 TEST(LinearFormats, ConstructionChecksThePointersItNeeds) {

@@ -3,9 +3,11 @@
 //   linear_forward<Rows, In, Out>(weights, x, y)   x: Rows x In, y: Rows x Out, both row-major.
 //
 // At batch 1 a prior multiplies 10 rows (cond + uncond, 5 tokens each) by each weight matrix, so the
-// product is memory-bound: the kernel streams every row of W exactly once and accumulates all input
-// rows against it in registers (one xsimd accumulator per input row, 10 fit in any ISA's register
-// file). W stays in torch's layout [out, in] and in the precision it was stored in:
+// product is memory-bound: the kernel streams every row of W exactly once (with a software
+// prefetch ahead of it) and accumulates all input rows against it in registers: one xsimd
+// accumulator per input row and weight row, for up to 10 input rows and, where 32 vector registers
+// allow, 2 weight rows at a time. W stays in torch's layout [out, in] and in the precision it was
+// stored in:
 //
 //   f32    used as is;
 //   bf16   the upper 16 bits of an fp32, widened by a 16-bit shift;
@@ -22,6 +24,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <type_traits>
 
 #include "pamor/nn/simd.hpp"
 
@@ -53,8 +56,26 @@ using Batch = xsimd::batch<float>;
 inline constexpr std::size_t kLanes = Batch::size;
 /// Input rows accumulated together against one weight row: 10 = a prior's batch of 2 x 5 tokens.
 inline constexpr std::size_t kRowBlock = 10;
+/// Weight rows streamed together: each input load then feeds two FMAs. Needs 2 x 10 accumulators,
+/// so only where there are 32 vector registers (AVX-512, aarch64 NEON); AVX2 and SSE have 16.
+#if XSIMD_WITH_AVX512F || XSIMD_WITH_NEON64
+inline constexpr std::size_t kOutBlock = 2;
+#else
+inline constexpr std::size_t kOutBlock = 1;
+#endif
+/// Software prefetch this far ahead in each weight row: the hardware prefetcher alone left the
+/// kernel well short of the read bandwidth once the weights come from DRAM (bench/bench_linear).
+inline constexpr std::size_t kPrefetchBytes = 2048;
 /// Upper bound of the stack buffer for de-interleaved inputs (narrow formats only).
 inline constexpr std::size_t kPrepBytes = 64 * 1024;
+
+inline void prefetch(const void* p) noexcept {
+#if defined(__GNUC__) || defined(__clang__)
+  __builtin_prefetch(p);
+#else
+  (void)p;
+#endif
+}
 
 inline float bf16_to_float(std::uint16_t bits) noexcept {
   const std::uint32_t wide = std::uint32_t(bits) << 16;
@@ -63,45 +84,45 @@ inline float bf16_to_float(std::uint16_t bits) noexcept {
   return f;
 }
 
-/// How each storage format turns one chunk of kLanes * kPerLane weights into kPerLane float
-/// batches; batch p holds the weights at positions j * kPerLane + p of the chunk (j = lane).
+/// How each storage format turns one chunk of kLanes * kPerLane weights (one vector load) into
+/// kPerLane float batches; phase p holds the weights at chunk positions j * kPerLane + p (j = lane).
 struct F32Format {
   using Element = float;
+  using Raw = Batch;
   static constexpr std::size_t kPerLane = 1;
-  static void widen(const float* w, Batch* out) noexcept { out[0] = Batch::load_unaligned(w); }
+  static Raw load(const float* w) noexcept { return Batch::load_unaligned(w); }
+  template <std::size_t P> static Batch phase(const Raw& raw) noexcept { return raw; }
   static float scalar(float w) noexcept { return w; }
 };
 
 struct Bf16Format {
   using Element = std::uint16_t;
+  using Raw = xsimd::batch<std::uint32_t>;
   static constexpr std::size_t kPerLane = 2;
-  static void widen(const std::uint16_t* w, Batch* out) noexcept {
-    using U32 = xsimd::batch<std::uint32_t>;
-    // The weights are read as 32-bit words; vector loads are allowed to alias (intrinsics).
-    const U32 pair = U32::load_unaligned(reinterpret_cast<const std::uint32_t*>(w));
-    out[0] = xsimd::bitwise_cast<Batch>(pair << 16);                   // little end: element 2j
-    out[1] = xsimd::bitwise_cast<Batch>(pair & U32(0xFFFF0000u));      // big end: element 2j+1
+  // The weights are read as 32-bit words; vector loads are allowed to alias (intrinsics).
+  static Raw load(const std::uint16_t* w) noexcept { return Raw::load_unaligned(reinterpret_cast<const std::uint32_t*>(w)); }
+  template <std::size_t P> static Batch phase(const Raw& pair) noexcept {
+    if constexpr (P == 0) return xsimd::bitwise_cast<Batch>(pair << 16);          // little end: element 2j
+    else return xsimd::bitwise_cast<Batch>(pair & Raw(0xFFFF0000u));              // big end: element 2j+1
   }
   static float scalar(std::uint16_t w) noexcept { return bf16_to_float(w); }
 };
 
 struct I8Format {
   using Element = std::int8_t;
+  using Raw = xsimd::batch<std::int32_t>;
   static constexpr std::size_t kPerLane = 4;
-  static void widen(const std::int8_t* w, Batch* out) noexcept {
-    using I32 = xsimd::batch<std::int32_t>;
-    const I32 quad = I32::load_unaligned(reinterpret_cast<const std::int32_t*>(w));
-    // Byte p moved to the top, then an arithmetic shift brings it back sign-extended.
-    out[0] = xsimd::batch_cast<float>((quad << 24) >> 24);
-    out[1] = xsimd::batch_cast<float>((quad << 16) >> 24);
-    out[2] = xsimd::batch_cast<float>((quad << 8) >> 24);
-    out[3] = xsimd::batch_cast<float>(quad >> 24);
+  static Raw load(const std::int8_t* w) noexcept { return Raw::load_unaligned(reinterpret_cast<const std::int32_t*>(w)); }
+  // Byte P moved to the top, then an arithmetic shift brings it back sign-extended.
+  template <std::size_t P> static Batch phase(const Raw& quad) noexcept {
+    if constexpr (P == 3) return xsimd::batch_cast<float>(quad >> 24);
+    else return xsimd::batch_cast<float>((quad << int(24 - 8 * P)) >> 24);
   }
   static float scalar(std::int8_t w) noexcept { return float(w); }
 };
 
 /// Rows x In inputs rearranged so that, inside every full chunk, phase p of lane j sits at
-/// chunk + p * kLanes + j (the layout widen() produces for the weights). Tails stay as they are.
+/// chunk + p * kLanes + j (the order phase<p>() gives the weights). Tails stay as they are.
 template <class Format, std::size_t Rows, std::size_t In>
 inline void deinterleave_inputs(const float* x, float* out) noexcept {
   constexpr std::size_t P = Format::kPerLane;
@@ -117,26 +138,43 @@ inline void deinterleave_inputs(const float* x, float* out) noexcept {
   }
 }
 
-/// out[r] = <w_row, x_r> for R rows of prepared inputs (stride In), one pass over w_row.
-template <class Format, std::size_t R, std::size_t In>
-inline void dot_rows(const typename Format::Element* w_row, const float* xs, float* out) noexcept {
-  constexpr std::size_t P = Format::kPerLane;
-  constexpr std::size_t kChunk = kLanes * P;
+/// Phase P of one chunk: every input row's matching inputs against the O weight rows' phase P.
+template <class Format, std::size_t P, std::size_t O, std::size_t R, std::size_t In>
+inline void accumulate_phase(const typename Format::Raw* raw, const float* xs, std::size_t c, Batch (&acc)[O][R]) noexcept {
+  Batch w[O];
+  for (std::size_t o = 0; o < O; ++o) w[o] = Format::template phase<P>(raw[o]);
+  for (std::size_t r = 0; r < R; ++r) {
+    const Batch x = Batch::load_unaligned(xs + r * In + c + P * kLanes);
+    for (std::size_t o = 0; o < O; ++o) acc[o][r] = xsimd::fma(w[o], x, acc[o][r]);
+  }
+  if constexpr (P + 1 < Format::kPerLane) accumulate_phase<Format, P + 1, O, R, In>(raw, xs, c, acc);
+}
+
+/// out[o][r] = <weight row o, input row r> for O consecutive weight rows and R rows of prepared
+/// inputs (stride In): one pass over the weights, every vector of them used R times from registers.
+template <class Format, std::size_t O, std::size_t R, std::size_t In>
+inline void dot_rows(const typename Format::Element* w, const float* xs, float (&out)[kOutBlock][kRowBlock]) noexcept {
+  constexpr std::size_t kChunk = kLanes * Format::kPerLane;
   constexpr std::size_t kFull = In / kChunk * kChunk;
-  Batch acc[R];
-  for (std::size_t r = 0; r < R; ++r) acc[r] = Batch(0.0f);
+  Batch acc[O][R];
+  for (std::size_t o = 0; o < O; ++o)
+    for (std::size_t r = 0; r < R; ++r) acc[o][r] = Batch(0.0f);
   for (std::size_t c = 0; c < kFull; c += kChunk) {
-    Batch w[P];
-    Format::widen(w_row + c, w);
-    for (std::size_t p = 0; p < P; ++p)
-      for (std::size_t r = 0; r < R; ++r)
-        acc[r] = xsimd::fma(w[p], Batch::load_unaligned(xs + r * In + c + p * kLanes), acc[r]);
+    typename Format::Raw raw[O];
+    for (std::size_t o = 0; o < O; ++o) {
+      prefetch(reinterpret_cast<const char*>(w + o * In + c) + kPrefetchBytes);
+      raw[o] = Format::load(w + o * In + c);
+    }
+    accumulate_phase<Format, 0, O, R, In>(raw, xs, c, acc);
   }
-  for (std::size_t r = 0; r < R; ++r) out[r] = xsimd::hadd(acc[r]);
-  for (std::size_t i = kFull; i < In; ++i) {
-    const float w = Format::scalar(w_row[i]);
-    for (std::size_t r = 0; r < R; ++r) out[r] += w * xs[r * In + i];
-  }
+  // One hadd per accumulator: xsimd 8.1's haddp (all at once) mixes up lanes on AVX-512.
+  for (std::size_t o = 0; o < O; ++o)
+    for (std::size_t r = 0; r < R; ++r) out[o][r] = xsimd::hadd(acc[o][r]);
+  for (std::size_t i = kFull; i < In; ++i)
+    for (std::size_t o = 0; o < O; ++o) {
+      const float wi = Format::scalar(w[o * In + i]);
+      for (std::size_t r = 0; r < R; ++r) out[o][r] += wi * xs[r * In + i];
+    }
 }
 
 /// Group rows of prepared inputs: every weight row is read once per group and serves all of them.
@@ -146,23 +184,31 @@ inline void linear_group(const LinearWeights& lw, const float* xs, float* y) noe
   const Element* w = static_cast<const Element*>(lw.weight);
   constexpr std::size_t kFullBlocks = Rows / kRowBlock;
   constexpr std::size_t kRest = Rows % kRowBlock;
-  float dots[kRowBlock];
-  auto finish = [&](std::size_t o, std::size_t first, std::size_t count) {
-    const float scale = lw.row_scale ? lw.row_scale[o] : 1.0f;
-    const float b = lw.bias ? lw.bias[o] : 0.0f;
-    for (std::size_t r = 0; r < count; ++r) y[(first + r) * Out + o] = dots[r] * scale + b;
+  float dots[kOutBlock][kRowBlock];
+  auto finish = [&](std::size_t o0, std::size_t count_o, std::size_t first, std::size_t count_r) {
+    for (std::size_t k = 0; k < count_o; ++k) {
+      const std::size_t o = o0 + k;
+      const float scale = lw.row_scale ? lw.row_scale[o] : 1.0f;
+      const float b = lw.bias ? lw.bias[o] : 0.0f;
+      for (std::size_t r = 0; r < count_r; ++r) y[(first + r) * Out + o] = dots[k][r] * scale + b;
+    }
   };
-  for (std::size_t o = 0; o < Out; ++o) {
-    const Element* w_row = w + o * In;
+  // All row blocks against O weight rows starting at o0.
+  auto rows_against = [&](auto out_rows, std::size_t o0) {
+    constexpr std::size_t O = decltype(out_rows)::value;
+    const Element* w_rows = w + o0 * In;
     for (std::size_t blk = 0; blk < kFullBlocks; ++blk) {
-      dot_rows<Format, kRowBlock, In>(w_row, xs + blk * kRowBlock * In, dots);
-      finish(o, blk * kRowBlock, kRowBlock);
+      dot_rows<Format, O, kRowBlock, In>(w_rows, xs + blk * kRowBlock * In, dots);
+      finish(o0, O, blk * kRowBlock, kRowBlock);
     }
     if constexpr (kRest > 0) {
-      dot_rows<Format, kRest, In>(w_row, xs + kFullBlocks * kRowBlock * In, dots);
-      finish(o, kFullBlocks * kRowBlock, kRest);
+      dot_rows<Format, O, kRest, In>(w_rows, xs + kFullBlocks * kRowBlock * In, dots);
+      finish(o0, O, kFullBlocks * kRowBlock, kRest);
     }
-  }
+  };
+  constexpr std::size_t kFullOut = Out / kOutBlock * kOutBlock;
+  for (std::size_t o = 0; o < kFullOut; o += kOutBlock) rows_against(std::integral_constant<std::size_t, kOutBlock>{}, o);
+  if constexpr (kFullOut < Out) rows_against(std::integral_constant<std::size_t, 1>{}, kFullOut);
 }
 
 template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
