@@ -44,7 +44,7 @@ const BpeTokenizer& tokenizer() {
 
 const pamor::json::Value& golden() {
   static const pamor::json::Value doc = [] {
-    const std::string path = std::string(PAMOR_TEST_DATA_DIR) + "/../text/data/token_golden.json";
+    const std::string path = std::string(PAMOR_TEXT_TEST_DATA) + "/token_golden.json";
     return pamor::json::parse(read_file(path), path);
   }();
   return doc;

@@ -17,10 +17,13 @@
 //
 // encode(): clean_text() (text_clean.hpp), pre-tokenise (pre_tokenize.hpp), map each
 // pre-token's UTF-8 bytes through the byte table and merge by rank. A pre-token that is exactly
-// "<|startoftext|>" or "<|endoftext|>" is that special id (as in the reference). The merging is the
-// reference's (repeatedly merge every occurrence of the best-ranked adjacent pair), computed for long
-// words without rescanning them each round, so a huge one-word prompt cannot stall. encode() throws only for invalid UTF-8 under
-// Utf8Errors::strict and for context == 0 (and std::bad_alloc).
+// "<|startoftext|>" or "<|endoftext|>" is that special id (as in the reference). The merging is
+// the reference's (repeatedly merge every occurrence of the best-ranked adjacent pair), computed
+// for long words without rescanning them each round, so a huge one-word prompt cannot stall.
+// encode() throws only for invalid UTF-8 under Utf8Errors::strict and for context == 0 (and
+// std::bad_alloc). Loading allocates; encoding allocates too (it runs when a prompt changes). A
+// loaded tokenizer is immutable, so encode() may run on several threads at once, unless the
+// optional word cache is on.
 #pragma once
 
 #include <algorithm>
