@@ -199,9 +199,39 @@ class BpeTokenizer {
     return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint64_t(std::uint32_t(b));
   }
 
+  // Pairs live in an open-addressing table (linear probing, at most half full).
+  struct PairSlot {
+    std::uint64_t key;
+    Merge merge;
+  };
+  static constexpr std::uint64_t kEmptyKey = ~std::uint64_t(0);  // ids are < 2^31: no real key
+
+  static std::size_t mix(std::uint64_t k) noexcept {
+    k ^= k >> 33;
+    k *= 0xFF51AFD7ED558CCDull;
+    k ^= k >> 33;
+    return static_cast<std::size_t>(k);
+  }
+
   const Merge* find_pair(std::int32_t a, std::int32_t b) const noexcept {
-    const auto it = pairs_.find(pair_key(a, b));
-    return it == pairs_.end() ? nullptr : &it->second;
+    if (pair_slots_.empty()) return nullptr;
+    const std::uint64_t key = pair_key(a, b);
+    for (std::size_t i = mix(key) & pair_mask_;; i = (i + 1) & pair_mask_) {
+      const PairSlot& slot = pair_slots_[i];
+      if (slot.key == key) return &slot.merge;
+      if (slot.key == kEmptyKey) return nullptr;
+    }
+  }
+
+  void insert_pair(std::int32_t a, std::int32_t b, Merge merge) {
+    const std::uint64_t key = pair_key(a, b);
+    for (std::size_t i = mix(key) & pair_mask_;; i = (i + 1) & pair_mask_) {
+      PairSlot& slot = pair_slots_[i];
+      if (slot.key == key || slot.key == kEmptyKey) {  // a repeated pair keeps its last rank
+        slot = PairSlot{key, merge};
+        return;
+      }
+    }
   }
 
   std::vector<std::int32_t> token_ids(std::string_view utf8, Utf8Errors errors, std::size_t enough) const {
@@ -316,10 +346,9 @@ class BpeTokenizer {
     }
     // Lines as Python's text mode gives them ("\r\n", "\r" and "\n" all end a line), then
     // split("\n"): line 0 is the version, lines 1..48894 the merges, the rest is ignored.
-    std::vector<std::pair<std::string, std::string>> merges;
+    std::vector<std::pair<std::string_view, std::string_view>> merges;  // views into `contents`
     merges.reserve(kNumMerges);
     std::size_t pos = 0, line = 0;
-    std::vector<std::string> fields;
     while (merges.size() < kNumMerges) {
       if (pos >= contents.size()) {  // no line left, or only the empty piece after a final newline
         throw Error(source + ": ends after line " + std::to_string(line) + "; expected a version line and " +
@@ -332,12 +361,13 @@ class BpeTokenizer {
       if (end + 1 < contents.size() && contents[end] == '\r' && contents[end + 1] == '\n') ++pos;
       ++line;
       if (line == 1) continue;  // version line
-      split_fields(decode_utf8(text), fields);
-      if (fields.size() != 2) {
+      std::string_view fields[2];
+      const std::size_t count = split_fields(text, fields);
+      if (count != 2) {
         throw Error(source + ":" + std::to_string(line) + ": expected a merge of two symbols separated by " +
-                    "whitespace, found " + std::to_string(fields.size()) + " field(s)");
+                    "whitespace, found " + std::to_string(count) + " field(s)");
       }
-      merges.emplace_back(std::move(fields[0]), std::move(fields[1]));
+      merges.emplace_back(fields[0], fields[1]);
     }
     build(merges);
   }
@@ -351,56 +381,102 @@ class BpeTokenizer {
     return line;
   }
 
-  // Python's str.split() with no argument.
-  static void split_fields(std::u32string_view line, std::vector<std::string>& fields) {
-    fields.clear();
-    std::size_t i = 0;
-    while (i < line.size()) {
-      while (i < line.size() && py_is_space(line[i])) ++i;
-      if (i == line.size()) break;
-      std::size_t j = i;
-      while (j < line.size() && !py_is_space(line[j])) ++j;
-      fields.push_back(encode_utf8(line.substr(i, j - i)));
-      i = j;
+  // Python's str.split() with no argument, on one valid UTF-8 line: the first two fields go to
+  // `fields`; returns how many there are.
+  static std::size_t split_fields(std::string_view line, std::string_view (&fields)[2]) noexcept {
+    std::size_t count = 0, start = 0, pos = 0;
+    bool in_field = false;
+    while (pos <= line.size()) {
+      bool space = true;  // the end of the line ends a field
+      std::size_t len = 1;
+      if (pos < line.size()) {
+        const auto b = static_cast<std::uint8_t>(line[pos]);
+        if (b < 0x80) {
+          space = (b >= 0x09 && b <= 0x0D) || (b >= 0x1C && b <= 0x20);
+        } else {
+          char32_t cp = 0;
+          std::size_t bad = 1;
+          len = std::max<std::size_t>(1, detail::utf8_sequence(line, pos, cp, bad));
+          space = py_is_space(cp);
+        }
+      }
+      if (!space && !in_field) {
+        in_field = true;
+        start = pos;
+      } else if (space && in_field) {
+        in_field = false;
+        if (count < 2) fields[count] = line.substr(start, pos - start);
+        ++count;
+      }
+      pos += len;
     }
+    return count;
   }
 
-  void build(const std::vector<std::pair<std::string, std::string>>& merges) {
+  // Strings -> ids while building (open addressing over views of id_to_string_; last id wins).
+  class StringIds {
+   public:
+    explicit StringIds(const std::vector<std::string>& strings) : strings_(strings) {
+      std::size_t size = 1;
+      while (size < strings.size() * 2) size <<= 1;
+      slots_.assign(size, -1);
+      mask_ = size - 1;
+      for (std::size_t i = 0; i < strings.size(); ++i) {
+        std::int32_t& slot = slots_[probe(strings[i])];
+        slot = std::int32_t(i);
+      }
+    }
+    std::int32_t find(std::string_view s) const noexcept { return slots_[probe(s)]; }
+
+   private:
+    std::size_t probe(std::string_view s) const noexcept {
+      std::size_t i = std::hash<std::string_view>{}(s) & mask_;
+      while (slots_[i] >= 0 && strings_[std::size_t(slots_[i])] != s) i = (i + 1) & mask_;
+      return i;
+    }
+    const std::vector<std::string>& strings_;
+    std::vector<std::int32_t> slots_;
+    std::size_t mask_ = 0;
+  };
+
+  void build(const std::vector<std::pair<std::string_view, std::string_view>>& merges) {
     const ClipByteTable table = clip_byte_table();
     id_to_string_.clear();
     id_to_string_.reserve(kVocabSize);
     for (std::size_t i = 0; i < 256; ++i) id_to_string_.push_back(encode_utf8(std::u32string(1, table.to_unicode[table.order[i]])));
     for (std::size_t i = 0; i < 256; ++i) id_to_string_.push_back(id_to_string_[i] + "</w>");
-    for (const auto& m : merges) id_to_string_.push_back(m.first + m.second);
+    for (const auto& m : merges) {
+      std::string joined;
+      joined.reserve(m.first.size() + m.second.size());
+      joined.append(m.first).append(m.second);
+      id_to_string_.push_back(std::move(joined));
+    }
     id_to_string_.push_back("<|startoftext|>");
     id_to_string_.push_back("<|endoftext|>");
-    std::unordered_map<std::string, std::int32_t> ids;
-    ids.reserve(id_to_string_.size() * 2);
-    for (std::size_t i = 0; i < id_to_string_.size(); ++i) ids[id_to_string_[i]] = std::int32_t(i);  // last wins
-    const auto id_of = [&](const std::string& s) {
-      const auto it = ids.find(s);
-      return it == ids.end() ? std::int32_t(-1) : it->second;
-    };
+    const StringIds ids(id_to_string_);
     for (std::size_t i = 0; i < 256; ++i) {
       const std::uint8_t b = table.order[i];
-      base_id_[b] = id_of(id_to_string_[i]);
-      base_end_id_[b] = id_of(id_to_string_[i + 256]);
+      base_id_[b] = ids.find(id_to_string_[i]);
+      base_end_id_[b] = ids.find(id_to_string_[i + 256]);
     }
-    sot_ = id_of("<|startoftext|>");
-    eot_ = id_of("<|endoftext|>");
-    pairs_.clear();
-    pairs_.reserve(merges.size() * 2);
+    sot_ = ids.find("<|startoftext|>");
+    eot_ = ids.find("<|endoftext|>");
+    std::size_t size = 1;
+    while (size < merges.size() * 2 + 2) size <<= 1;
+    pair_slots_.assign(size, PairSlot{kEmptyKey, Merge{0, 0}});
+    pair_mask_ = size - 1;
     for (std::size_t r = 0; r < merges.size(); ++r) {
-      const std::int32_t a = id_of(merges[r].first), b = id_of(merges[r].second);
+      const std::int32_t a = ids.find(merges[r].first), b = ids.find(merges[r].second);
       if (a < 0 || b < 0) continue;  // a symbol no word can hold: the pair never occurs
-      pairs_[pair_key(a, b)] = Merge{std::int32_t(r), id_of(merges[r].first + merges[r].second)};  // last wins
+      insert_pair(a, b, Merge{std::int32_t(r), ids.find(id_to_string_[512 + r])});
     }
     cache_.clear();
   }
 
   BpeTokenizerOptions options_;
   std::vector<std::string> id_to_string_;
-  std::unordered_map<std::uint64_t, Merge> pairs_;
+  std::vector<PairSlot> pair_slots_;
+  std::size_t pair_mask_ = 0;
   std::array<std::int32_t, 256> base_id_{};
   std::array<std::int32_t, 256> base_end_id_{};
   std::int32_t sot_ = 0, eot_ = 0;
