@@ -4,7 +4,8 @@ add_executable(pamor
   pamor/cmd_fk.cpp
   pamor/cmd_features.cpp
   pamor/cmd_label.cpp
-  pamor/cmd_bench.cpp)
+  pamor/cmd_bench.cpp
+  pamor/cmd_quantize.cpp)
 target_link_libraries(pamor PRIVATE pamor::core)
 pamor_target_warnings(pamor)
 include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)

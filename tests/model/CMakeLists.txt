@@ -37,3 +37,11 @@ target_compile_definitions(test_generator PRIVATE PAMOR_GOLDEN_DIR="${golden_dir
 pamor_target_warnings(test_generator)
 pamor_target_simd(test_generator)
 gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)
+
+add_executable(test_precision test_precision.cpp)
+target_link_libraries(test_precision PRIVATE pamor::core GTest::gtest_main)
+target_include_directories(test_precision PRIVATE ${PROJECT_SOURCE_DIR}/tools/pamor)
+target_compile_definitions(test_precision PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
+pamor_target_warnings(test_precision)
+pamor_target_simd(test_precision)
+gtest_discover_tests(test_precision DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)

@@ -52,6 +52,11 @@ const Command kCommands[] = {
      "  --primitives  timed primitives after 2 warm-up ones (default 20)\n"
      "  --json        one JSON object: preset, threads, precision, primitives, ms_per_primitive{min,median,max},\n"
      "                weight_bytes_per_primitive, read_bandwidth_gbs, floor_ms, ratio_to_floor, realtime_factor\n"},
+    {"quantize", pamor::cli::cmd_quantize, "pamor quantize --model DIR --precision fp32|bf16|int8 --out DIR2",
+     "store a model's Linear weights in bf16 or int8 (per-row scales); the rest is copied",
+     "  --model DIR      a model folder (checked against its manifest first)\n"
+     "  --precision P    bf16 (round to nearest even) or int8 (symmetric, one fp32 scale per output row)\n"
+     "  --out DIR2       the new folder, with a manifest listing the new files' SHA-256\n"},
 };
 
 void print_overview() {

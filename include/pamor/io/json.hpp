@@ -438,4 +438,32 @@ inline std::string number(double x) {
   return text;
 }
 
+/// Serialises a value; `indent` > 0 pretty-prints with that many spaces per level. Object keys keep
+/// their order, so parse then dump reproduces a document's structure.
+inline std::string dump(const Value& v, int indent = 0, int level = 0) {
+  const std::string nl = indent > 0 ? "\n" + std::string(std::size_t(indent * (level + 1)), ' ') : "";
+  const std::string close = indent > 0 ? "\n" + std::string(std::size_t(indent * level), ' ') : "";
+  switch (v.type()) {
+    case Value::Type::Null: return "null";
+    case Value::Type::Bool: return v.as_bool() ? "true" : "false";
+    case Value::Type::Number: return number(v.as_number());
+    case Value::Type::String: return quote(v.as_string());
+    case Value::Type::Array: {
+      if (v.as_array().empty()) return "[]";
+      std::string out = "[";
+      for (std::size_t i = 0; i < v.as_array().size(); ++i) out += (i ? "," : "") + nl + dump(v.as_array()[i], indent, level + 1);
+      return out + close + "]";
+    }
+    case Value::Type::Object: {
+      if (v.as_object().empty()) return "{}";
+      std::string out = "{";
+      const char* sep = indent > 0 ? ": " : ":";
+      for (std::size_t i = 0; i < v.as_object().size(); ++i)
+        out += (i ? "," : "") + nl + quote(v.as_object()[i].first) + sep + dump(v.as_object()[i].second, indent, level + 1);
+      return out + close + "}";
+    }
+  }
+  return "null";
+}
+
 }  // namespace pamor::json

@@ -1,0 +1,22 @@
+#include <cstdio>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "quantize_model.hpp"
+
+namespace pamor::cli {
+
+int cmd_quantize(int argc, char** argv) {
+  const Args args(argc, argv, {"--model", "--precision", "--out"}, {});
+  Precision p;
+  try {
+    p = parse_precision(args.str("--precision"));
+  } catch (const Error& e) {
+    throw UsageError(e.what());
+  }
+  const std::size_t n = quantize_model_folder(args.str("--model"), args.str("--out"), p);
+  std::printf("pamor quantize: %zu weight matrices stored as %s -> %s\n", n, precision_name(p), args.str("--out").c_str());
+  return 0;
+}
+
+}  // namespace pamor::cli
