@@ -77,8 +77,32 @@ Stats read_bandwidth_gbs(std::size_t threads, std::size_t passes) {
   return summarize(gbs);
 }
 
+// The PyTorch and ONNX Runtime baselines (bench/baselines/run.sh), run after our own timing so
+// nothing competes for the cores; each prints one JSON object per line.
+std::vector<json::Value> run_baselines(const std::string& script, const std::string& preset, std::size_t threads) {
+  const std::string cmd = "'" + script + "' --preset " + preset + " --threads " + std::to_string(threads) + " --reps 10";
+  std::fprintf(stderr, "pamor bench: running the baselines: %s\n", cmd.c_str());
+  FILE* p = popen(cmd.c_str(), "r");
+  if (!p) throw Error("cannot run " + script);
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int status = pclose(p);
+  std::vector<json::Value> rows;
+  std::size_t start = 0;
+  while (start < out.size()) {
+    std::size_t end = out.find('\n', start);
+    if (end == std::string::npos) end = out.size();
+    const std::string line = out.substr(start, end - start);
+    if (!line.empty() && line[0] == '{') rows.push_back(json::parse(line, script));
+    start = end + 1;
+  }
+  if (status != 0) std::fprintf(stderr, "pamor bench: the baselines script exited with status %d\n", status);
+  return rows;
+}
+
 template <class Motion> int run_bench(const std::string& preset, Precision precision, std::size_t threads, std::size_t primitives,
-                                      bool json_out) {
+                                      bool json_out, const std::string& baselines_script) {
   RandomModelBuilder<Motion> build(20261214, precision);
   const io::SafeTensors text_file = build.prior("text"), valence_file = build.prior("valence"),
                         arousal_file = build.prior("arousal"), mvae_file = build.decoder();
@@ -120,15 +144,23 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
                            double(tensor_bytes(text_file) + tensor_bytes(valence_file) + tensor_bytes(arousal_file)) +
                        double(tensor_bytes(mvae_file));
   const double floor_ms = bytes / (bw.median * 1e6);
+  const std::vector<json::Value> baselines =
+      baselines_script.empty() ? std::vector<json::Value>{} : run_baselines(baselines_script, preset, threads);
+  auto median_of = [](const json::Value& b) {
+    const json::Value* m = b.find("ms_per_primitive");
+    return m && m->find("median") && m->at("median").is_number() ? m->at("median").as_number() : 0.0;
+  };
   if (json_out) {
+    std::string list;
+    for (const json::Value& b : baselines) list += (list.empty() ? "" : ",") + json::dump(b);
     std::printf("{\"preset\":%s,\"threads\":%zu,\"precision\":%s,\"primitives\":%zu,"
                 "\"ms_per_primitive\":{\"min\":%.3f,\"median\":%.3f,\"max\":%.3f},"
                 "\"weight_bytes_per_primitive\":%.0f,\"read_bandwidth_gbs\":%.3f,"
                 "\"read_bandwidth_gbs_range\":{\"min\":%.3f,\"median\":%.3f,\"max\":%.3f},"
-                "\"floor_ms\":%.3f,\"ratio_to_floor\":%.3f,\"realtime_factor\":%.3f,\"simd\":%s}\n",
+                "\"floor_ms\":%.3f,\"ratio_to_floor\":%.3f,\"realtime_factor\":%.3f,\"simd\":%s,\"baselines\":[%s]}\n",
                 json::quote(preset).c_str(), threads, json::quote(precision_name(precision)).c_str(), primitives, t.min, t.median,
                 t.max, bytes, bw.median, bw.min, bw.median, bw.max, floor_ms, t.median / floor_ms, 400.0 / t.median,
-                json::quote(xsimd::default_arch::name()).c_str());
+                json::quote(xsimd::default_arch::name()).c_str(), list.c_str());
   } else {
     std::printf("pamor bench: preset %s, %s weights, %zu thread%s, %zu primitives (random weights, every layer its own; SIMD %s)\n",
                 preset.c_str(), precision_name(precision), threads, threads == 1 ? "" : "s", primitives,
@@ -140,6 +172,13 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
     std::printf("  read bandwidth     min %.1f  median %.1f  max %.1f GB/s, measured in this run\n", bw.min, bw.median, bw.max);
     std::printf("  floor              %.1f ms per primitive (bytes / median bandwidth): median = %.2f x floor\n", floor_ms,
                 t.median / floor_ms);
+    for (const json::Value& b : baselines) {
+      const double m = median_of(b);
+      auto field = [&](const char* key) { return b.find(key) && b.at(key).is_string() ? b.at(key).as_string() : std::string("?"); };
+      std::printf("  baseline           %-12s %-10s median %.1f ms (min %.1f, max %.1f): PAMoR is %.2f x faster\n",
+                  field("impl").c_str(), field("variant").c_str(), m, b.at("ms_per_primitive").at("min").as_number(),
+                  b.at("ms_per_primitive").at("max").as_number(), m > 0 ? m / t.median : 0.0);
+    }
   }
   return 0;
 }
@@ -147,7 +186,11 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-  const Args args(argc, argv, {"--preset", "--threads", "--precision", "--primitives"}, {"--json"});
+  const Args args(argc, argv, {"--preset", "--threads", "--precision", "--primitives", "--baselines-script"},
+                  {"--json", "--baselines"});
+  std::string script;
+  if (args.flag("--baselines") || args.has("--baselines-script"))
+    script = args.has("--baselines-script") ? args.str("--baselines-script") : std::string(PAMOR_SOURCE_DIR) + "/bench/baselines/run.sh";
   const std::string preset = args.has("--preset") ? args.str("--preset") : "small";
   const std::size_t threads = args.has("--threads") ? std::size_t(args.number("--threads", true)) : 1;
   const std::size_t primitives = args.has("--primitives") ? std::size_t(args.number("--primitives", true)) : 20;
@@ -158,8 +201,8 @@ int cmd_bench(int argc, char** argv) {
     throw UsageError(e.what());
   }
   if (threads != 1) throw UsageError("--threads: only 1 is supported so far");
-  if (preset == "small") return run_bench<model::SmallPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"));
-  if (preset == "paper") return run_bench<model::PaperPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"));
+  if (preset == "small") return run_bench<model::SmallPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"), script);
+  if (preset == "paper") return run_bench<model::PaperPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"), script);
   throw UsageError("--preset must be small or paper");
 }
 

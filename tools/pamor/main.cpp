@@ -45,13 +45,15 @@ const Command kCommands[] = {
      "  --fps F      the rate of every listed clip; each is resampled to 20 Hz first\n"
      "  --out S.json {\"mean\":{\"s\",\"bz\",\"theta\",\"speed\",\"accel\"},\"std\":{...},\"q_v\":[q10,q90],\"q_a\":[q10,q90]}\n"},
     {"bench", pamor::cli::cmd_bench,
-     "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json]",
+     "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
      "time whole primitives on random weights against the read-bandwidth floor measured in the same run",
      "  --preset      network size (default small)\n"
      "  --precision   how the Linear weights are stored (default fp32); accumulation is always fp32\n"
      "  --primitives  timed primitives after 2 warm-up ones (default 20)\n"
      "  --json        one JSON object: preset, threads, precision, primitives, ms_per_primitive{min,median,max},\n"
-     "                weight_bytes_per_primitive, read_bandwidth_gbs, floor_ms, ratio_to_floor, realtime_factor\n"},
+     "                weight_bytes_per_primitive, read_bandwidth_gbs, floor_ms, ratio_to_floor, realtime_factor, baselines\n"
+     "  --baselines   also run PyTorch and ONNX Runtime on the same workload (bench/baselines/run.sh; sets up\n"
+     "                OpenBLAS and onnxruntime-node when missing) and report them beside these numbers\n"},
     {"quantize", pamor::cli::cmd_quantize, "pamor quantize --model DIR --precision fp32|bf16|int8 --out DIR2",
      "store a model's Linear weights in bf16 or int8 (per-row scales); the rest is copied",
      "  --model DIR      a model folder (checked against its manifest first)\n"
