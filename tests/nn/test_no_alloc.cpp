@@ -137,9 +137,10 @@ TEST(NnNoAlloc, TheCounterSeesAllocations) {
   EXPECT_GE(scope.count(), 2);
 #ifdef PAMOR_COUNTS_MALLOC
   const long before = g_allocations.load();
-  void* p = std::malloc(64);
+  static void* volatile escaped;  // keeps the compiler from eliding the malloc/free pair
+  escaped = std::malloc(64);
   EXPECT_EQ(g_allocations.load() - before, 1);
-  std::free(p);
+  std::free(escaped);
 #endif
 }
 

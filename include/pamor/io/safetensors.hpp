@@ -34,6 +34,11 @@
 #include "pamor/io/json.hpp"
 #include "pamor/util/error.hpp"
 
+// Typed access reads the little-endian data in place.
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "pamor::io::SafeTensors reads little-endian data in place and needs a little-endian target"
+#endif
+
 namespace pamor::io {
 
 enum class Dtype : std::uint8_t { F64, F32, F16, BF16, I64, I32, I8, U8 };

@@ -28,6 +28,11 @@
 
 #include "pamor/nn/simd.hpp"
 
+// The bf16 / int8 lane tricks (and safetensors itself) are little-endian; so are x86 and aarch64.
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
+#error "pamor's neural core assumes a little-endian target"
+#endif
+
 PAMOR_SIMD_BEGIN
 namespace pamor::nn {
 
