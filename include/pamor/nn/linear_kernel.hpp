@@ -82,6 +82,23 @@ inline void prefetch(const void* p) noexcept {
 #endif
 }
 
+/// Keeps a loaded input vector in a register. Without it GCC folds the same load into each FMA
+/// that uses it, which doubles the loads of the inner loop; its load ports, not the FMAs or the
+/// memory, then set the pace (1.5x slower for bf16 and int8 weights in bench/bench_linear).
+inline Batch in_register(Batch x) noexcept {
+#if (defined(__GNUC__) || defined(__clang__)) && (defined(__x86_64__) || defined(__aarch64__))
+  auto reg = static_cast<typename Batch::register_type>(x);
+#if defined(__x86_64__)
+  __asm__("" : "+v"(reg));
+#else
+  __asm__("" : "+w"(reg));
+#endif
+  return Batch(reg);
+#else
+  return x;
+#endif
+}
+
 inline float bf16_to_float(std::uint16_t bits) noexcept {
   const std::uint32_t wide = std::uint32_t(bits) << 16;
   float f;
@@ -149,7 +166,7 @@ inline void accumulate_phase(const typename Format::Raw* raw, const float* xs, s
   Batch w[O];
   for (std::size_t o = 0; o < O; ++o) w[o] = Format::template phase<P>(raw[o]);
   for (std::size_t r = 0; r < R; ++r) {
-    const Batch x = Batch::load_unaligned(xs + r * In + c + P * kLanes);
+    const Batch x = in_register(Batch::load_unaligned(xs + r * In + c + P * kLanes));
     for (std::size_t o = 0; o < O; ++o) acc[o][r] = xsimd::fma(w[o], x, acc[o][r]);
   }
   if constexpr (P + 1 < Format::kPerLane) accumulate_phase<Format, P + 1, O, R, In>(raw, xs, c, acc);
