@@ -28,6 +28,15 @@ using DecoderShape = nn::LayerShape<1, 11, W, Heads, FF>;
 using PriorLayer = nn::PreNormEncoderLayer<PriorShape>;
 using DecoderLayer = nn::PostNormEncoderLayer<DecoderShape>;
 
+/// 64-byte-aligned arrays, as the safetensors loader's buffer gives (rows of 512 or 1024 weights
+/// then start on cache lines; misaligned rows make every vector load a split load).
+struct AlignedFree {
+  void operator()(void* p) const noexcept { ::operator delete(p, std::align_val_t(64)); }
+};
+template <class T> std::unique_ptr<T[], AlignedFree> aligned_array(std::size_t n) {
+  return std::unique_ptr<T[], AlignedFree>(static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t(64))));
+}
+
 /// Weight storage for one format; hands out views. Filled with a cheap generator, really written.
 class Arena {
  public:
@@ -39,13 +48,13 @@ class Arena {
     w.bias = floats(out, 0.0f, 0.01f);
     if (format_ == nn::WeightFormat::f32) w.weight = floats(in * out, 0.0f, 1.0f / float(in));
     if (format_ == nn::WeightFormat::bf16) {
-      auto& v = halves_.emplace_back(std::make_unique<std::uint16_t[]>(in * out));
+      auto& v = halves_.emplace_back(aligned_array<std::uint16_t>(in * out));
       for (std::size_t i = 0; i < in * out; ++i) v[i] = std::uint16_t(0x3A00u | (next() & 0x81FFu));
       w.weight = v.get();
       bytes_ += in * out * 2;
     }
     if (format_ == nn::WeightFormat::i8) {
-      auto& v = int8s_.emplace_back(std::make_unique<std::int8_t[]>(in * out));
+      auto& v = int8s_.emplace_back(aligned_array<std::int8_t>(in * out));
       for (std::size_t i = 0; i < in * out; ++i) v[i] = std::int8_t(next() >> 24);
       w.weight = v.get();
       w.row_scale = floats(out, 1e-3f, 0.0f);
@@ -67,7 +76,7 @@ class Arena {
  private:
   std::uint32_t next() { return state_ = state_ * 1664525u + 1013904223u; }
   const float* floats(std::size_t n, float base, float spread) {
-    auto& v = floats_.emplace_back(std::make_unique<float[]>(n));
+    auto& v = floats_.emplace_back(aligned_array<float>(n));
     for (std::size_t i = 0; i < n; ++i) v[i] = base + spread * (float(next() >> 8) / 16777216.0f - 0.5f);
     bytes_ += n * 4;
     return v.get();
@@ -75,25 +84,32 @@ class Arena {
   nn::WeightFormat format_;
   std::uint32_t state_ = 1;
   std::size_t bytes_ = 0;
-  std::vector<std::unique_ptr<float[]>> floats_;
-  std::vector<std::unique_ptr<std::uint16_t[]>> halves_;
-  std::vector<std::unique_ptr<std::int8_t[]>> int8s_;
+  std::vector<std::unique_ptr<float[], AlignedFree>> floats_;
+  std::vector<std::unique_ptr<std::uint16_t[], AlignedFree>> halves_;
+  std::vector<std::unique_ptr<std::int8_t[], AlignedFree>> int8s_;
 };
 
 double read_bandwidth_gbs() {
   using Batch = xsimd::batch<float>;
   const std::size_t n = std::size_t(256) << 18;  // 256 MiB of floats
-  std::vector<float> data(n, 1.0f);
+  struct Free {
+    void operator()(float* p) const noexcept { ::operator delete(p, std::align_val_t(64)); }
+  };
+  std::unique_ptr<float, Free> storage(static_cast<float*>(::operator new(n * sizeof(float), std::align_val_t(64))));
+  float* data = storage.get();
+  for (std::size_t i = 0; i < n; ++i) data[i] = 1.0f;
   std::vector<double> gbs;
   float sink = 0.0f;
   for (int r = 0; r < 7; ++r) {
     const auto t0 = Clock::now();
-    Batch a(0.0f), b(0.0f);
-    for (std::size_t i = 0; i + 2 * Batch::size <= n; i += 2 * Batch::size) {
-      a += Batch::load_unaligned(data.data() + i);
-      b += Batch::load_unaligned(data.data() + i + Batch::size);
+    Batch a(0.0f), b(0.0f), c(0.0f), d(0.0f);  // as bench_linear measures it
+    for (std::size_t i = 0; i + 4 * Batch::size <= n; i += 4 * Batch::size) {
+      a += Batch::load_aligned(data + i);
+      b += Batch::load_aligned(data + i + Batch::size);
+      c += Batch::load_aligned(data + i + 2 * Batch::size);
+      d += Batch::load_aligned(data + i + 3 * Batch::size);
     }
-    sink += xsimd::hadd(a + b);
+    sink += xsimd::hadd(a + b + c + d);
     gbs.push_back(double(n) * 4.0 / std::chrono::duration<double>(Clock::now() - t0).count() / 1e9);
   }
   std::sort(gbs.begin(), gbs.end());

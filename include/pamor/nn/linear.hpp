@@ -5,7 +5,8 @@
 //   layer.forward<Rows>(x_ptr, y_ptr);          // the same on raw rows (e.g. some rows of a matrix)
 //
 // Weights may be fp32, bf16 or int8 with a per-row scale (linear_kernel.hpp); the run-time path
-// is noexcept and allocation-free.
+// is noexcept and allocation-free. A default-constructed Linear (for arrays of layers) is unbound:
+// assign a bound one before calling it.
 #pragma once
 
 #include <cstddef>
