@@ -5,7 +5,7 @@
 #   bench/baselines/run.sh [--preset small|paper] [--threads N] [--reps K] [--warmup W]
 #                          [--torch-variants eager,inference,trace[,bf16]] [--only torch|ort]
 #                          [--blas openblas|openblas-pthread|reference|system] [--ort-spin 0|1]
-#                          [--no-install]
+#                          [--openblas-coretype auto|env|NAME] [--no-install]
 #
 # Setup, done here when missing (unless --no-install):
 #   - OpenBLAS (OpenMP build, shares torch's libgomp): apt-get install libopenblas0-openmp (root or sudo -n)
@@ -21,6 +21,7 @@ REPO="$(cd "$HERE/../.." && pwd)"
 PY=/usr/bin/python3
 
 preset=small threads=1 reps=20 warmup=3 variants=eager,inference,trace only="" blas=openblas spin=0 install=1
+coretype=auto
 usage() { sed -n '2,9p' "$0" | sed 's/^# \{0,1\}//' >&2; exit 2; }
 while [ $# -gt 0 ]; do
   case "$1" in
@@ -32,6 +33,7 @@ while [ $# -gt 0 ]; do
     --only) only="${2:?}"; shift 2 ;;
     --blas) blas="${2:?}"; shift 2 ;;
     --ort-spin) spin="${2:?}"; shift 2 ;;
+    --openblas-coretype) coretype="${2:?}"; shift 2 ;;
     --no-install) install=0; shift ;;
     -h|--help) usage ;;
     *) echo "run.sh: unknown argument '$1'" >&2; usage ;;
@@ -109,7 +111,7 @@ status=0
 if [ "$only" != ort ]; then
   say "torch: preset $preset, $threads thread(s), variants $variants, $reps reps"
   "$PY" -W ignore "$HERE/torch_baseline.py" --preset "$preset" --threads "$threads" --reps "$reps" \
-    --warmup "$warmup" --variants "$variants" --blas "$blas" --seed 7 || { say "FAILED: torch_baseline.py"; status=4; }
+    --warmup "$warmup" --variants "$variants" --blas "$blas" --openblas-coretype "$coretype" --seed 7 || { say "FAILED: torch_baseline.py"; status=4; }
 fi
 if [ "$only" != torch ]; then
   say "onnxruntime: preset $preset, $threads thread(s), spinning $spin, $reps reps"

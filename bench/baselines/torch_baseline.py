@@ -22,6 +22,9 @@ BLAS: --blas openblas (default: Debian's libopenblas0-openmp, which shares torch
 openblas-pthread, reference (netlib libblas3, what `apt-get install python3-torch` alone gives) or
 system (whatever the libblas.so.3 alternative points to). The script re-executes itself with
 LD_LIBRARY_PATH set and checks /proc/self/maps for the library actually loaded.
+--openblas-coretype auto (default) removes OPENBLAS_CORETYPE from the environment so OpenBLAS picks
+its kernels for the CPU as it would for a user (the project's sandboxes export
+OPENBLAS_CORETYPE=Haswell, i.e. AVX2 kernels); `env` keeps the variable, a name forces that core.
 
 Prints one JSON object per variant (one line each), or one JSON list with --json.
 """
@@ -59,6 +62,9 @@ def parse_args(argv=None):
     ap.add_argument("--variants", default="eager,inference,trace",
                     help=f"comma-separated, from {','.join(VARIANTS)} (or 'all')")
     ap.add_argument("--blas", default="openblas", choices=["openblas", "openblas-pthread", "reference", "system"])
+    ap.add_argument("--openblas-coretype", default="auto",
+                    help="auto: OpenBLAS detects the CPU (OPENBLAS_CORETYPE removed from the environment); "
+                         "env: keep the environment's OPENBLAS_CORETYPE; or a core name (Haswell, SkylakeX, ...)")
     ap.add_argument("--seed", type=int, default=7)
     ap.add_argument("--json", action="store_true", help="print one JSON list instead of one object per line")
     args = ap.parse_args(argv)
@@ -84,13 +90,24 @@ def ensure_env(args) -> None:
     if libdir is not None:
         if not os.path.exists(os.path.join(libdir, "libblas.so.3")):
             fail(f"--blas {args.blas}: {libdir}/libblas.so.3 not found (apt-get install {BLAS_PACKAGES[args.blas]})")
+        # liblapack.so.3 (which torch also links) must come from the same family, or the
+        # alternatives' OpenBLAS lapack drags libopenblas in beside the reference BLAS.
+        dirs = [libdir] + ([os.path.join(LIBDIR, "lapack")] if args.blas == "reference" else [])
         ld = os.environ.get("LD_LIBRARY_PATH", "")
-        if ld.split(":")[0] != libdir:
-            want["LD_LIBRARY_PATH"] = libdir + (":" + ld if ld else "")
-    if any(os.environ.get(k) != v for k, v in want.items()):
+        prefix = ":".join(dirs)
+        if not (ld == prefix or ld.startswith(prefix + ":")):
+            want["LD_LIBRARY_PATH"] = prefix + (":" + ld if ld else "")
+    drop = []
+    if args.openblas_coretype == "auto":
+        drop.append("OPENBLAS_CORETYPE")
+    elif args.openblas_coretype != "env":
+        want["OPENBLAS_CORETYPE"] = args.openblas_coretype
+    if any(os.environ.get(k) != v for k, v in want.items()) or any(k in os.environ for k in drop):
         if os.environ.get("PAMOR_BASELINE_REEXEC") == "1":
             fail("environment did not take after re-exec")
         env = dict(os.environ, **want, PAMOR_BASELINE_REEXEC="1")
+        for k in drop:
+            env.pop(k, None)
         os.execve(sys.executable, [sys.executable] + sys.argv, env)
 
 
@@ -113,7 +130,7 @@ def loaded_blas(expected: str) -> dict:
         info["name"] = f"OpenBLAS ({parallel})"
         info["config"] = lib.openblas_get_config().decode().strip()
         info["kind"] = "openblas" if parallel == "openmp" else f"openblas-{parallel}"
-    elif any(p.endswith("/blas/libblas.so.3") for p in paths):
+    elif any("/blas/libblas.so" in p for p in paths):
         info["name"] = "reference BLAS (netlib libblas3)"
         info["kind"] = "reference"
     else:
@@ -274,6 +291,8 @@ def main(argv=None) -> int:
             "prior_calls_per_primitive": K * 3,
             "prior_batch": 2,
             "params": {"prior": n_prior, "decoder": n_dec},
+            "env": {k: os.environ[k] for k in ("OMP_WAIT_POLICY", "GOMP_SPINCOUNT", "OPENBLAS_CORETYPE", "OPENBLAS_L2_SIZE")
+                    if k in os.environ},
             "cpu": cpu_model(),
             "loadavg_1min": round(os.getloadavg()[0], 2),
             "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
