@@ -22,9 +22,16 @@ add_test(NAME model_golden_paper_step
 set_tests_properties(model_golden_paper_step PROPERTIES FIXTURES_SETUP model_golden
   ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
 
+# A full-size CLIP ViT-B/32 text tower through the real-weights converter.
+add_test(NAME model_golden_clip
+  COMMAND ${PAMOR_PYTHON} -m pamor_train.golden_clip --out-dir ${golden_dir}/clip
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/training)
+set_tests_properties(model_golden_clip PROPERTIES FIXTURES_SETUP model_golden
+  ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
+
 add_executable(test_model_parity test_model_parity.cpp)
 target_link_libraries(test_model_parity PRIVATE pamor::core GTest::gtest_main)
-target_compile_definitions(test_model_parity PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}")
+target_compile_definitions(test_model_parity PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
 pamor_target_warnings(test_model_parity)
 include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
 pamor_target_simd(test_model_parity)

@@ -13,6 +13,7 @@
 #include "pamor/model/mvae.hpp"
 #include "pamor/model/prior.hpp"
 #include "pamor/model/text_encoder.hpp"
+#include "pamor/text/bpe_tokenizer.hpp"
 
 namespace {
 
@@ -318,6 +319,40 @@ TEST(PaperPresetParity, OneComposedDenoisingStep) {
   for (std::size_t i = 0; i < kLatentDim; ++i)
     z_next[i] = float(schedule.coef_x0[k]) * z0[i] + float(schedule.coef_xt[k]) * z_t[i] + float(schedule.sigma[k]) * eps[i];
   EXPECT_LT(relative_error(z_next, G("z_next"), kLatentDim), kTolerance);
+}
+
+}  // namespace
+
+namespace {
+
+// A full-size CLIP ViT-B/32 text tower, converted from an OpenAI-style checkpoint by convert_clip.py
+// as a user would convert the public weights: the C++ tokenizer and text encoder reproduce the
+// reference's token ids and embeddings.
+TEST(ClipViTB32, ConvertedCheckpointThroughTokenizerAndEncoder) {
+  using Text = model::PaperPreset::Text;
+  const std::string dir = std::string(PAMOR_GOLDEN_DIR) + "/clip";
+  const io::SafeTensors g = io::SafeTensors::load(dir + "/clip-golden.safetensors");
+  const io::SafeTensors f = io::SafeTensors::load(dir + "/text_encoder.safetensors");
+  model::check_text_encoder_config<Text>(f);
+  auto enc = std::make_unique<model::TextEncoder<Text>>(f);
+  auto scratch = std::make_unique<model::TextEncoder<Text>::Scratch>();
+  const auto tok = text::BpeTokenizer::from_file(std::string(PAMOR_ASSETS_DIR) + "/text/clip_bpe_merges.txt");
+  const std::string prompts = g.metadata("prompts");
+  const std::int64_t* want_ids = g.tensor<std::int64_t>("ids").data;
+  const double* want = g.tensor<double>("embedding").data;
+  std::size_t p = 0, start = 0;
+  while (start <= prompts.size()) {
+    std::size_t end = prompts.find('\n', start);
+    if (end == std::string::npos) end = prompts.size();
+    const text::TokenizedText ids = tok.encode(prompts.substr(start, end - start), Text::kContext);
+    for (std::size_t t = 0; t < Text::kContext; ++t) ASSERT_EQ(ids.ids[t], want_ids[p * Text::kContext + t]) << p << " " << t;
+    float out[model::kTextEmbedDim];
+    ASSERT_TRUE(enc->encode(ids.ids.data(), ids.eot_position, out, *scratch));
+    EXPECT_LT(relative_error(out, want + p * model::kTextEmbedDim, model::kTextEmbedDim), kTolerance) << p;
+    ++p;
+    start = end + 1;
+  }
+  EXPECT_EQ(p, 4u);
 }
 
 }  // namespace
