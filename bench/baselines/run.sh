@@ -93,7 +93,7 @@ export OMP_NUM_THREADS="$threads" OPENBLAS_NUM_THREADS="$threads" MKL_NUM_THREAD
 
 # --- ONNX export (cached outside the repository) ----------------------------------------------
 if [ "$only" != torch ]; then
-  cache="${PAMOR_BASELINE_CACHE:-${XDG_CACHE_HOME:-$HOME/.cache}/pamor/baselines}"
+  cache="${PAMOR_BASELINE_CACHE:-${XDG_CACHE_HOME:-${HOME:-/tmp}/.cache}/pamor/baselines}"
   models="$cache/onnx-$preset-seed7"
   stamp=$(cd "$REPO" && cat bench/baselines/export_onnx.py training/pamor_train/{config,prior,mvae,transformer,diffusion,generate,randomize}.py \
           | sha256sum | cut -c1-16)
