@@ -5,8 +5,8 @@
 // deliberately undefined vectors of _mm512_undefined_*; GCC bug 105593, fixed in 12.3) wherever
 // such an intrinsic is inlined, which -Werror turns into a failed build. Code that calls xsimd sits
 // between PAMOR_SIMD_BEGIN and PAMOR_SIMD_END, which silence exactly those two warnings there; the
-// include itself is wrapped too, for xsimd's out-of-line helpers (erf, exp). Include this header
-// before Eigen where -Werror matters, since the intrinsic headers are read only once.
+// include itself is wrapped too, for xsimd's out-of-line helpers (erf, exp); that holds whether or
+// not Eigen has pulled in the intrinsic headers first.
 #pragma once
 
 #if defined(__GNUC__) && !defined(__clang__)
