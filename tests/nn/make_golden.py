@@ -6,6 +6,8 @@ Output: tests/nn/data/*.safetensors (committed; a few hundred KB in all). Every 
 re-drawn at random (LayerNorm weights and biases included) so that no identity or zero hides a bug.
 Each file holds the module's parameters under their torch state-dict names, the input ("input")
 and torch's outputs; the C++ tests load them with pamor's safetensors loader.
+Re-running reproduces the inputs and parameters bit for bit; torch's outputs may move by an ulp
+(its CPU kernels choose code paths by memory alignment), far inside the tests' 1e-5.
 """
 from __future__ import annotations
 

@@ -6,6 +6,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <iterator>
@@ -281,6 +282,7 @@ TEST(SafeTensorsFuzz, RandomByteFlipsLoadOrThrow) {
     }
     (loads(b) ? loaded : rejected) += 1;
   }
+  std::printf("[fuzz] 4000 damaged copies: %d loaded, %d rejected with pamor::Error\n", loaded, rejected);
   // Both outcomes occur: the damage is real, and harmless damage (inside values) still loads.
   EXPECT_GT(loaded, 0);
   EXPECT_GT(rejected, 1000);
