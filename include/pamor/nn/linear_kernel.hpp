@@ -59,7 +59,7 @@ namespace simd {
 
 using Batch = xsimd::batch<float>;
 inline constexpr std::size_t kLanes = Batch::size;
-/// Input rows accumulated together against one weight row: 10 = a prior's batch of 2 x 5 tokens.
+/// Most input rows accumulated together against one weight row: 10 = a prior's batch of 2 x 5 tokens.
 inline constexpr std::size_t kRowBlock = 10;
 /// Weight rows streamed together: each input load then feeds two FMAs. Needs 2 x 10 accumulators,
 /// so only where there are 32 vector registers (AVX-512, aarch64 NEON); AVX2 and SSE have 16.
@@ -204,8 +204,11 @@ template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_group(const LinearWeights& lw, const float* xs, float* y) noexcept {
   using Element = typename Format::Element;
   const Element* w = static_cast<const Element*>(lw.weight);
-  constexpr std::size_t kFullBlocks = Rows / kRowBlock;
-  constexpr std::size_t kRest = Rows % kRowBlock;
+  // Rows split into blocks of at most kRowBlock that differ by at most one row (11 = 6 + 5, not
+  // 10 + 1: a lone row would be one FMA chain, latency-bound).
+  constexpr std::size_t kBlocks = (Rows + kRowBlock - 1) / kRowBlock;
+  constexpr std::size_t kSmall = Rows / kBlocks;          // rows in the smaller blocks
+  constexpr std::size_t kLarge = Rows % kBlocks;          // how many blocks have one row more
   float dots[kOutBlock][kRowBlock];
   auto finish = [&](std::size_t o0, std::size_t count_o, std::size_t first, std::size_t count_r) {
     for (std::size_t k = 0; k < count_o; ++k) {
@@ -219,13 +222,16 @@ inline void linear_group(const LinearWeights& lw, const float* xs, float* y) noe
   auto rows_against = [&](auto out_rows, std::size_t o0) {
     constexpr std::size_t O = decltype(out_rows)::value;
     const Element* w_rows = w + o0 * In;
-    for (std::size_t blk = 0; blk < kFullBlocks; ++blk) {
-      dot_rows<Format, O, kRowBlock, In>(w_rows, xs + blk * kRowBlock * In, dots);
-      finish(o0, O, blk * kRowBlock, kRowBlock);
+    std::size_t first = 0;
+    if constexpr (kLarge > 0) {
+      for (std::size_t blk = 0; blk < kLarge; ++blk, first += kSmall + 1) {
+        dot_rows<Format, O, kSmall + 1, In>(w_rows, xs + first * In, dots);
+        finish(o0, O, first, kSmall + 1);
+      }
     }
-    if constexpr (kRest > 0) {
-      dot_rows<Format, O, kRest, In>(w_rows, xs + kFullBlocks * kRowBlock * In, dots);
-      finish(o0, O, kFullBlocks * kRowBlock, kRest);
+    for (std::size_t blk = kLarge; blk < kBlocks; ++blk, first += kSmall) {
+      dot_rows<Format, O, kSmall, In>(w_rows, xs + first * In, dots);
+      finish(o0, O, first, kSmall);
     }
   };
   constexpr std::size_t kFullOut = Out / kOutBlock * kOutBlock;
@@ -259,6 +265,7 @@ inline void linear_format(const LinearWeights& lw, const float* x, float* y) noe
 /// y (Rows x Out) = x (Rows x In) * W^T + bias. x and y must not overlap.
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_forward(const LinearWeights& w, const float* x, float* y) noexcept {
+  static_assert(Rows > 0 && In > 0 && Out > 0, "a Linear needs at least one row, input and output");
   switch (w.format) {
     case WeightFormat::f32: simd::linear_format<simd::F32Format, Rows, In, Out>(w, x, y); break;
     case WeightFormat::bf16: simd::linear_format<simd::Bf16Format, Rows, In, Out>(w, x, y); break;
