@@ -20,6 +20,7 @@ include(CMakePackageConfigHelpers)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(PamorDependencies)   # Eigen3, xsimd (with Debian's xtl work-around)
 include(PamorWarnings)
+include(PamorSimd)       # PAMOR_NATIVE, pamor_target_simd()
 
 # --- the header-only core -----------------------------------------------------------------------
 add_library(pamor_core INTERFACE)
@@ -70,7 +71,7 @@ configure_package_config_file(cmake/pamorConfig.cmake.in ${CMAKE_CURRENT_BINARY_
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pamorConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pamorConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/pamorConfigVersion.cmake
-  cmake/PamorXsimd.cmake cmake/PamorFindMujoco.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
+  cmake/PamorXsimd.cmake cmake/PamorFindMujoco.cmake cmake/PamorSimd.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pamor/assets)
 
 message(STATUS "pamor ${PROJECT_VERSION}: plugins [${PAMOR_ENABLED_PLUGINS}]")

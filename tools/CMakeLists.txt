@@ -9,6 +9,5 @@ add_executable(pamor
 target_link_libraries(pamor PRIVATE pamor::core)
 pamor_target_warnings(pamor)
 target_compile_definitions(pamor PRIVATE PAMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
 pamor_target_simd(pamor)
 install(TARGETS pamor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

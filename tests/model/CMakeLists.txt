@@ -33,7 +33,6 @@ add_executable(test_model_parity test_model_parity.cpp)
 target_link_libraries(test_model_parity PRIVATE pamor::core GTest::gtest_main)
 target_compile_definitions(test_model_parity PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
 pamor_target_warnings(test_model_parity)
-include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
 pamor_target_simd(test_model_parity)
 gtest_discover_tests(test_model_parity DISCOVERY_TIMEOUT 60
   PROPERTIES FIXTURES_REQUIRED model_golden)

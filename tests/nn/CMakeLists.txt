@@ -1,6 +1,5 @@
 # The neural building blocks against PyTorch (golden files from make_golden.py in data/) and the
 # kernel's weight formats against a double-precision reference.
-include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
 
 pamor_add_test(test_nn test_nn_parity.cpp test_linear_formats.cpp)
 pamor_add_test(test_nn_no_alloc test_no_alloc.cpp)
