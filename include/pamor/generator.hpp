@@ -12,6 +12,8 @@
 // loaded files, noise comes from a seeded generator. Conditions are plain values read at the next
 // primitive boundary; set them from the same thread that calls next(), or hand a precomputed
 // PromptEmbedding over (encode_prompt() off the control thread, set_prompt_embedding() on it).
+// Options::threads > 1 gives the generator a fixed pool of workers, started when it is built; the
+// generator's methods must still be called from one thread at a time.
 #pragma once
 
 #include <array>
@@ -55,6 +57,10 @@ template <class Preset> class Generator {
   struct Options {
     bool verify_digests = true;     ///< re-hash every file against the manifest
     std::string tokenizer_merges;   ///< default: <model>/clip_bpe_merges.txt
+    /// Threads that evaluate the networks, the calling one included: 1 runs everything on the
+    /// thread that calls next(); N > 1 starts N - 1 workers once, here, which split the big
+    /// Linears' output rows with it (results are bit-identical to 1 thread).
+    std::size_t threads = 1;
   };
 
   /// Loads and checks a model folder; throws pamor::Error with the file at fault.
@@ -164,6 +170,7 @@ template <class Preset> class Generator {
 
   const model::ModelFolder& model_folder() const noexcept { return folder_; }
   const affect::VaStats& va_stats() const noexcept { return folder_.va_stats; }
+  std::size_t threads() const noexcept { return pool_ ? pool_->threads() : 1; }
   bool has_prior(model::Condition c) const noexcept {
     return c == model::Condition::text || (c == model::Condition::valence ? bool(valence_prior_) : bool(arousal_prior_));
   }
@@ -180,17 +187,19 @@ template <class Preset> class Generator {
     model::check_mvae_config<Motion>(folder_.mvae);
     model::check_text_encoder_config<Text>(folder_.text_encoder);
     model::check_prior_config<Motion>(folder_.prior_text, model::Condition::text);
+    if (options.threads != 1) pool_ = std::make_unique<nn::ThreadPool>(options.threads);
+    nn::ThreadPool* pool = pool_.get();
     normalizer_ = model::FeatureNormalizer(folder_.mvae);
-    decoder_ = std::make_unique<model::MvaeDecoder<Motion>>(folder_.mvae);
-    text_encoder_ = std::make_unique<model::TextEncoder<Text>>(folder_.text_encoder);
-    text_prior_ = std::make_unique<model::TextPrior<Motion>>(folder_.prior_text);
+    decoder_ = std::make_unique<model::MvaeDecoder<Motion>>(folder_.mvae, pool);
+    text_encoder_ = std::make_unique<model::TextEncoder<Text>>(folder_.text_encoder, pool);
+    text_prior_ = std::make_unique<model::TextPrior<Motion>>(folder_.prior_text, pool);
     if (folder_.prior_valence) {
       model::check_prior_config<Motion>(*folder_.prior_valence, model::Condition::valence);
-      valence_prior_ = std::make_unique<model::ScalarPrior<Motion>>(*folder_.prior_valence);
+      valence_prior_ = std::make_unique<model::ScalarPrior<Motion>>(*folder_.prior_valence, pool);
     }
     if (folder_.prior_arousal) {
       model::check_prior_config<Motion>(*folder_.prior_arousal, model::Condition::arousal);
-      arousal_prior_ = std::make_unique<model::ScalarPrior<Motion>>(*folder_.prior_arousal);
+      arousal_prior_ = std::make_unique<model::ScalarPrior<Motion>>(*folder_.prior_arousal, pool);
     }
     schedule_ = folder_.schedule();
     composer_ = diffusion::Composer<Motion>(text_prior_.get(), valence_prior_.get(), arousal_prior_.get());
@@ -210,6 +219,7 @@ template <class Preset> class Generator {
 
   model::ModelFolder folder_;
   text::BpeTokenizer tokenizer_;
+  std::unique_ptr<nn::ThreadPool> pool_;  // before the models that point at it (destroyed after them)
   model::FeatureNormalizer normalizer_;
   std::unique_ptr<model::MvaeDecoder<Motion>> decoder_;
   std::unique_ptr<model::TextEncoder<Text>> text_encoder_;

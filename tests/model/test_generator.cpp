@@ -83,8 +83,16 @@ template <class Preset> void golden_rollout(const char* preset) {
 TEST(Generator, MatchesTheReferenceRolloutTiny) { golden_rollout<model::TinyPreset>("tiny"); }
 TEST(Generator, MatchesTheReferenceRolloutSmall) { golden_rollout<model::SmallPreset>("small"); }
 
-TEST(Generator, NoAllocationPerPrimitive) {
-  auto gen = open<model::SmallPreset>(model_dir("small"));
+template <class Preset> std::unique_ptr<Generator<Preset>> open_threads(const std::string& dir, std::size_t threads) {
+  typename Generator<Preset>::Options o;
+  o.tokenizer_merges = kMerges;
+  o.threads = threads;
+  return Generator<Preset>::load(dir, o);
+}
+
+void no_allocation_per_primitive(std::size_t threads) {
+  auto gen = open_threads<model::SmallPreset>(model_dir("small"), threads);
+  ASSERT_EQ(gen->threads(), threads);
   gen->set_prompt("wave right hand");
   gen->set_seed(3);
   gen->reset(RobotPose<float>{});
@@ -99,11 +107,40 @@ TEST(Generator, NoAllocationPerPrimitive) {
     }
     allocations = scope.count();
   }
-  EXPECT_EQ(allocations, 0);
+  EXPECT_EQ(allocations, 0) << threads << " threads";
 #ifndef PAMOR_COUNTS_MALLOC
   std::printf("note: malloc itself is not counted in this build (AddressSanitizer owns it); operator new is\n");
 #endif
 }
+
+TEST(Generator, NoAllocationPerPrimitive) { no_allocation_per_primitive(1); }
+// The counter is global, so an allocation on the pool's worker would count as well.
+TEST(Generator, NoAllocationPerPrimitiveTwoThreads) { no_allocation_per_primitive(2); }
+
+// Two threads split the big Linears' output rows; every number must come out exactly as on one.
+template <class Preset> void threads_bit_identical(const char* preset) {
+  auto a = open_threads<Preset>(model_dir(preset), 1);
+  auto b = open_threads<Preset>(model_dir(preset), 2);
+  for (auto* g : {a.get(), b.get()}) {
+    g->set_prompt("wave right hand");
+    g->set_valence(0.6f);
+    g->set_arousal(-0.3f);
+    g->set_seed(77);
+    g->reset(RobotPose<float>{});
+  }
+  for (int p = 0; p < 4; ++p) {
+    const Primitive& x = a->next();
+    const Primitive& y = b->next();
+    EXPECT_EQ(std::memcmp(x.features.data(), y.features.data(), sizeof x.features), 0) << preset << " primitive " << p;
+    for (std::size_t r = 0; r < 8; ++r) EXPECT_EQ(std::memcmp(x.frames[r].q.data(), y.frames[r].q.data(), sizeof x.frames[r].q), 0);
+  }
+  EXPECT_EQ(std::memcmp(a->encode_prompt("jump twice").values.data(), b->encode_prompt("jump twice").values.data(),
+                        sizeof(PromptEmbedding::values)),
+            0);
+}
+
+TEST(Generator, TwoThreadsSameBitsAsOneTiny) { threads_bit_identical<model::TinyPreset>("tiny"); }
+TEST(Generator, TwoThreadsSameBitsAsOneSmall) { threads_bit_identical<model::SmallPreset>("small"); }
 
 TEST(Generator, SameSeedSameOutputBitForBit) {
   auto a = open<model::TinyPreset>(model_dir("tiny"));

@@ -3,6 +3,9 @@
 // the paper's sizes (every row count the model uses, inputs with and without a scalar tail).
 #include <gtest/gtest.h>
 
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <cstdint>
 #include <cstring>
 #include <random>
@@ -11,6 +14,7 @@
 #include "golden.hpp"
 #include "pamor/nn/linear.hpp"
 #include "pamor/nn/load_weights.hpp"
+#include "pamor/nn/thread_pool.hpp"
 
 namespace {
 
@@ -139,6 +143,57 @@ TEST(LinearFormats, PaperSizesAllRowCounts) {
   check_random<77, 96, 40>(8);     // a CLIP-length sequence: several row groups
   check_random<8, 512, 69>(9);     // the decoder's head: an odd output count (a lone last weight row)
   check_random<3, 7, 1>(10);       // a single output, an input shorter than one vector
+}
+
+// Output rows split over a pool give exactly the single-thread bits (each output element is still
+// one thread's dot product in the same order), in every format, for every kind of shape.
+template <std::size_t Rows, std::size_t In, std::size_t Out> void check_threads_bit_identical(nn::ThreadPool& pool, std::uint32_t seed) {
+  const RandomLinear lin(In, Out, seed);
+  std::vector<float> x(Rows * In), serial(Rows * Out), parallel(Rows * Out);
+  std::mt19937 gen(seed + 1);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (float& v : x) v = normal(gen);
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+    const auto w = lin.view(format);
+    nn::Linear<In, Out>(w).template forward<Rows>(x.data(), serial.data());
+    for (int repeat = 0; repeat < 3; ++repeat) {
+      std::fill(parallel.begin(), parallel.end(), -1.0f);
+      nn::Linear<In, Out>(w, "pooled", &pool).template forward<Rows>(x.data(), parallel.data());
+      EXPECT_EQ(std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(float)), 0)
+          << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format) << " on " << pool.threads() << " threads";
+    }
+  }
+}
+
+TEST(LinearFormats, ThreadsGiveTheSameBits) {
+  for (std::size_t threads : {1, 2, 3}) {
+    nn::ThreadPool pool(threads);
+    check_threads_bit_identical<10, 512, 1536>(pool, 11);  // in_proj
+    check_threads_bit_identical<10, 1024, 512>(pool, 12);  // linear2
+    check_threads_bit_identical<11, 512, 1024>(pool, 13);  // the decoder's 11 rows
+    check_threads_bit_identical<1, 512, 512>(pool, 14);    // the timestep MLP
+    check_threads_bit_identical<8, 512, 69>(pool, 15);     // an odd output count
+    check_threads_bit_identical<77, 256, 1024>(pool, 16);  // several row groups (text encoder)
+    check_threads_bit_identical<2, 69, 512>(pool, 17);     // too small to split: the serial path
+  }
+}
+
+// Every item of every job runs exactly once, over many back-to-back jobs and after idle sleeps.
+TEST(ThreadPool, RunsEveryItemOnce) {
+  nn::ThreadPool pool(2);
+  EXPECT_EQ(pool.threads(), 2u);
+  struct Job {
+    std::atomic<int> hits[64];
+  } job;
+  auto task = [](void* ctx, std::size_t i) noexcept { static_cast<Job*>(ctx)->hits[i].fetch_add(1, std::memory_order_relaxed); };
+  for (int round = 0; round < 2000; ++round) {
+    const std::size_t n = std::size_t(round % 64) + 1;
+    for (auto& h : job.hits) h.store(0);
+    pool.run(n, task, &job);
+    for (std::size_t i = 0; i < 64; ++i) ASSERT_EQ(job.hits[i].load(), i < n ? 1 : 0) << "round " << round << " item " << i;
+    if (round % 500 == 0) std::this_thread::sleep_for(std::chrono::milliseconds(20));  // let the worker fall asleep
+  }
+  EXPECT_THROW(nn::ThreadPool(0), pamor::Error);
 }
 
 TEST(LinearFormats, ConstructionChecksThePointersItNeeds) {

@@ -15,6 +15,7 @@
 #include "pamor/model/mvae.hpp"
 #include "pamor/model/prior.hpp"
 #include "pamor/nn/simd.hpp"
+#include "pamor/nn/thread_pool.hpp"
 #include "random_model.hpp"
 
 namespace pamor::cli {
@@ -103,13 +104,15 @@ std::vector<json::Value> run_baselines(const std::string& script, const std::str
 
 template <class Motion> int run_bench(const std::string& preset, Precision precision, std::size_t threads, std::size_t primitives,
                                       bool json_out, const std::string& baselines_script) {
+  // The pool is started before the models that point at it; 1 thread means no pool at all.
+  std::unique_ptr<nn::ThreadPool> pool = threads > 1 ? std::make_unique<nn::ThreadPool>(threads) : nullptr;
   RandomModelBuilder<Motion> build(20261214, precision);
   const io::SafeTensors text_file = build.prior("text"), valence_file = build.prior("valence"),
                         arousal_file = build.prior("arousal"), mvae_file = build.decoder();
-  auto text = std::make_unique<model::TextPrior<Motion>>(text_file);
-  auto valence = std::make_unique<model::ScalarPrior<Motion>>(valence_file);
-  auto arousal = std::make_unique<model::ScalarPrior<Motion>>(arousal_file);
-  auto decoder = std::make_unique<model::MvaeDecoder<Motion>>(mvae_file);
+  auto text = std::make_unique<model::TextPrior<Motion>>(text_file, pool.get());
+  auto valence = std::make_unique<model::ScalarPrior<Motion>>(valence_file, pool.get());
+  auto arousal = std::make_unique<model::ScalarPrior<Motion>>(arousal_file, pool.get());
+  auto decoder = std::make_unique<model::MvaeDecoder<Motion>>(mvae_file, pool.get());
   const auto abar = text_file.tensor<double>("diffusion.alphas_cumprod");
   const auto schedule = diffusion::RespacedSchedule::from_alphas_cumprod(abar.data, abar.numel, "benchmark");
   const diffusion::Composer<Motion> composer(text.get(), valence.get(), arousal.get());
@@ -200,7 +203,8 @@ int cmd_bench(int argc, char** argv) {
   } catch (const Error& e) {
     throw UsageError(e.what());
   }
-  if (threads != 1) throw UsageError("--threads: only 1 is supported so far");
+  if (threads < 1 || threads > nn::ThreadPool::kMaxThreads)
+    throw UsageError("--threads must be 1.." + std::to_string(nn::ThreadPool::kMaxThreads));
   if (preset == "small") return run_bench<model::SmallPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"), script);
   if (preset == "paper") return run_bench<model::PaperPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"), script);
   throw UsageError("--preset must be small or paper");

@@ -68,15 +68,16 @@ template <class Motion> class MvaeDecoder {
   };
 
   MvaeDecoder() = default;
-  explicit MvaeDecoder(const io::SafeTensors& f)
-      : latent_in_(nn::linear_weights<kLatentDim, kWidth>(f, "decoder.latent_in"), "decoder.latent_in"),
-        history_in_(nn::linear_weights<kFeatures, kWidth>(f, "decoder.history_in"), "decoder.history_in"),
-        frame_out_(nn::linear_weights<kWidth, kFeatures>(f, "decoder.frame_out"), "decoder.frame_out"),
+  /// `pool` (optional, must outlive the decoder) lends its threads to the big Linears.
+  explicit MvaeDecoder(const io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
+      : latent_in_(nn::linear_weights<kLatentDim, kWidth>(f, "decoder.latent_in"), "decoder.latent_in", pool),
+        history_in_(nn::linear_weights<kFeatures, kWidth>(f, "decoder.history_in"), "decoder.history_in", pool),
+        frame_out_(nn::linear_weights<kWidth, kFeatures>(f, "decoder.frame_out"), "decoder.frame_out", pool),
         queries_(f.tensor<float>("decoder.queries", {kFutureFrames, kWidth})),
         pos_(f.tensor<float>("decoder.pos", {kTokens, kWidth})) {
     for (std::size_t i = 0; i < Motion::kMvaeLayers; ++i) {
       const std::string p = "decoder.layers." + std::to_string(i);
-      layers_[i] = Layer(nn::torch_encoder_layer_weights<kWidth, Motion::kFF>(f, p), p);
+      layers_[i] = Layer(nn::torch_encoder_layer_weights<kWidth, Motion::kFF>(f, p), p, pool);
     }
   }
 

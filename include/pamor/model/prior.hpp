@@ -48,22 +48,23 @@ template <class Motion, std::size_t CondDim> class Prior {
   template <std::size_t Batch> using Scratch = PriorScratch<Motion, Batch>;
 
   Prior() = default;
-  explicit Prior(const io::SafeTensors& f)
-      : cond_in_(nn::linear_weights<CondDim, kWidth>(f, "cond_in"), "cond_in"),
+  /// `pool` (optional, must outlive the prior) lends its threads to the big Linears.
+  explicit Prior(const io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
+      : cond_in_(nn::linear_weights<CondDim, kWidth>(f, "cond_in"), "cond_in", pool),
         time_(nn::TimestepMlpWeights{nn::linear_weights<kWidth, kWidth>(f, "time_in"),
                                      nn::linear_weights<kWidth, kWidth>(f, "time_out")},
-              "time"),
-        history_in_(nn::linear_weights<kFeatures, kWidth>(f, "history_in"), "history_in"),
-        latent_in_(nn::linear_weights<kLatentDim, kWidth>(f, "latent_in"), "latent_in"),
+              "time", pool),
+        history_in_(nn::linear_weights<kFeatures, kWidth>(f, "history_in"), "history_in", pool),
+        latent_in_(nn::linear_weights<kLatentDim, kWidth>(f, "latent_in"), "latent_in", pool),
         final_norm_(nn::layer_norm_weights<kWidth>(f, "final_norm"), "final_norm"),
-        latent_out_(nn::linear_weights<kWidth, kLatentDim>(f, "latent_out"), "latent_out"),
+        latent_out_(nn::linear_weights<kWidth, kLatentDim>(f, "latent_out"), "latent_out", pool),
         null_token_(f.tensor<float>("null_token", {kWidth})),
         pos_(f.tensor<float>("pos", {kTokens, kWidth})) {
     for (std::size_t i = 0; i < Motion::kPriorLayers; ++i) {
       const std::string p = "layers." + std::to_string(i);
       const auto w = nn::torch_encoder_layer_weights<kWidth, Motion::kFF>(f, p);
-      pair_layers_[i] = Layer<2>(w, p);
-      single_layers_[i] = Layer<1>(w, p);
+      pair_layers_[i] = Layer<2>(w, p, pool);
+      single_layers_[i] = Layer<1>(w, p, pool);
     }
   }
 

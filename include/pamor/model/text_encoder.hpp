@@ -34,14 +34,15 @@ template <class Text> class TextEncoder {
   };
 
   TextEncoder() = default;
-  explicit TextEncoder(const io::SafeTensors& f)
+  /// `pool` (optional, must outlive the encoder) lends its threads to the big Linears.
+  explicit TextEncoder(const io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
       : token_embedding_(f.tensor<float>("token_embedding.weight", {kVocabSize, kWidth})),
         positions_(f.tensor<float>("positional_embedding", {kContext, kWidth})),
         ln_final_(nn::layer_norm_weights<kWidth>(f, "ln_final"), "ln_final"),
         projection_t_(kTextEmbedDim * kWidth) {
     for (std::size_t i = 0; i < Text::kLayers; ++i) {
       const std::string p = "transformer.resblocks." + std::to_string(i);
-      blocks_[i] = Block(nn::clip_block_weights<kWidth, Text::kFF>(f, p), p);
+      blocks_[i] = Block(nn::clip_block_weights<kWidth, Text::kFF>(f, p), p, pool);
     }
     // text_projection is [width, 512] and used as x @ P; keep it transposed so it is an ordinary
     // torch-layout Linear without bias.
@@ -50,7 +51,7 @@ template <class Text> class TextEncoder {
       for (std::size_t j = 0; j < kTextEmbedDim; ++j) projection_t_[j * kWidth + i] = p[i * kTextEmbedDim + j];
     nn::LinearWeights w;
     w.weight = projection_t_.data();
-    projection_ = nn::Linear<kWidth, kTextEmbedDim>(w, "text_projection");
+    projection_ = nn::Linear<kWidth, kTextEmbedDim>(w, "text_projection", pool);
   }
   TextEncoder(const TextEncoder&) = delete;  // projection_ points into projection_t_
   TextEncoder& operator=(const TextEncoder&) = delete;

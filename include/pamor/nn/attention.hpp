@@ -59,8 +59,8 @@ class SelfAttention {
   using Scratch = SelfAttentionScratch<kRows, Width>;
 
   SelfAttention() = default;
-  explicit SelfAttention(const SelfAttentionWeights& w, const std::string& what = "self-attention")
-      : in_proj_(w.in_proj, what + ".in_proj"), out_proj_(w.out_proj, what + ".out_proj") {}
+  explicit SelfAttention(const SelfAttentionWeights& w, const std::string& what = "self-attention", ThreadPool* pool = nullptr)
+      : in_proj_(w.in_proj, what + ".in_proj", pool), out_proj_(w.out_proj, what + ".out_proj", pool) {}
 
   /// y = attention(x); y may be x.
   void forward(const FixedMatrix<kRows, Width>& x, FixedMatrix<kRows, Width>& y, Scratch& s) const noexcept {

@@ -50,8 +50,8 @@ struct TimestepMlpWeights {
 template <std::size_t Width> class TimestepMlp {
  public:
   TimestepMlp() = default;
-  explicit TimestepMlp(const TimestepMlpWeights& w, const std::string& what = "timestep mlp")
-      : first_(w.first, what + ".first"), second_(w.second, what + ".second") {}
+  explicit TimestepMlp(const TimestepMlpWeights& w, const std::string& what = "timestep mlp", ThreadPool* pool = nullptr)
+      : first_(w.first, what + ".first", pool), second_(w.second, what + ".second", pool) {}
 
   /// Writes the Width-float token for `step` to out.
   void forward(int step, float* out) const noexcept {

@@ -3,6 +3,7 @@
 //   Linear<In, Out> layer(weights);            // weights: views into a loaded file, checked here
 //   layer(x, y);                                // FixedMatrix<Rows, In> -> FixedMatrix<Rows, Out>
 //   layer.forward<Rows>(x_ptr, y_ptr);          // the same on raw rows (e.g. some rows of a matrix)
+//   Linear<In, Out> par(weights, "name", &pool); // big enough ones split over a ThreadPool's threads
 //
 // Weights may be fp32, bf16 or int8 with a per-row scale (linear_kernel.hpp); the run-time path
 // is noexcept and allocation-free. A default-constructed Linear (for arrays of layers) is unbound:
@@ -25,16 +26,18 @@ template <std::size_t In, std::size_t Out> class Linear {
 
   Linear() = default;
   /// Throws pamor::Error when a pointer the format needs is missing (`what` names the layer).
-  explicit Linear(const LinearWeights& w, const std::string& what = "linear") : w_(w) {
+  /// `pool` (optional, must outlive the layer) lends its threads to every call.
+  explicit Linear(const LinearWeights& w, const std::string& what = "linear", ThreadPool* pool = nullptr) : w_(w), pool_(pool) {
     if (!w.weight) throw Error(what + ": no weight matrix");
     if (w.format == WeightFormat::i8 && !w.row_scale) throw Error(what + ": int8 weights need a per-row scale");
   }
 
   const LinearWeights& weights() const noexcept { return w_; }
   bool bound() const noexcept { return w_.weight != nullptr; }
+  ThreadPool* pool() const noexcept { return pool_; }
 
   template <std::size_t Rows> void forward(const float* x, float* y) const noexcept {
-    linear_forward<Rows, In, Out>(w_, x, y);
+    linear_forward<Rows, In, Out>(w_, x, y, pool_);
   }
   template <std::size_t Rows> void operator()(const FixedMatrix<Rows, In>& x, FixedMatrix<Rows, Out>& y) const noexcept {
     forward<Rows>(x.data(), y.data());
@@ -42,6 +45,7 @@ template <std::size_t In, std::size_t Out> class Linear {
 
  private:
   LinearWeights w_{};
+  ThreadPool* pool_ = nullptr;
 };
 
 }  // namespace pamor::nn

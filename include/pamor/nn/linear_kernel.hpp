@@ -18,6 +18,12 @@
 // lane at once. The matching inputs are de-interleaved once per call into a stack buffer (at most
 // 64 KiB), so a lane's k-th weight meets the right input. The ISA is xsimd's compile-time default
 // (AVX-512 / AVX2 here, NEON on the Jetson); see cmake/PamorSimd.cmake.
+//
+// Threads: given a ThreadPool of more than one thread, a W of at least kParallelMinBytes is cut
+// into chunks of consecutive output rows (a multiple of the 2-row block), claimed by the pool's
+// threads, the caller included; each streams its own rows of W against the shared inputs. Every
+// output element is still one thread's dot product in the same order, so results are bit-identical
+// to one thread. Without a pool (or with a pool of 1) the code path is exactly the serial one.
 #pragma once
 
 #include <algorithm>
@@ -27,6 +33,7 @@
 #include <type_traits>
 
 #include "pamor/nn/simd.hpp"
+#include "pamor/nn/thread_pool.hpp"
 
 // The bf16 / int8 lane tricks (and safetensors itself) are little-endian; so are x86 and aarch64.
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ != __ORDER_LITTLE_ENDIAN__
@@ -199,9 +206,11 @@ inline void dot_rows(const typename Format::Element* w, const float* xs, float (
     }
 }
 
-/// Group rows of prepared inputs: every weight row is read once per group and serves all of them.
+/// Group rows of prepared inputs: every weight row in [o_begin, o_end) is read once per group and
+/// serves all of them. o_begin is a multiple of kOutBlock.
 template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
-inline void linear_group(const LinearWeights& lw, const float* xs, float* y) noexcept {
+inline void linear_group(const LinearWeights& lw, const float* xs, float* y, std::size_t o_begin = 0,
+                         std::size_t o_end = Out) noexcept {
   using Element = typename Format::Element;
   const Element* w = static_cast<const Element*>(lw.weight);
   // Rows split into blocks of at most kRowBlock that differ by at most one row (11 = 6 + 5, not
@@ -234,15 +243,53 @@ inline void linear_group(const LinearWeights& lw, const float* xs, float* y) noe
       finish(o0, O, first, kSmall);
     }
   };
-  constexpr std::size_t kFullOut = Out / kOutBlock * kOutBlock;
-  for (std::size_t o = 0; o < kFullOut; o += kOutBlock) rows_against(std::integral_constant<std::size_t, kOutBlock>{}, o);
-  if constexpr (kFullOut < Out) rows_against(std::integral_constant<std::size_t, 1>{}, kFullOut);
+  const std::size_t full_end = o_begin + (o_end - o_begin) / kOutBlock * kOutBlock;
+  for (std::size_t o = o_begin; o < full_end; o += kOutBlock) rows_against(std::integral_constant<std::size_t, kOutBlock>{}, o);
+  if constexpr (kOutBlock > 1)
+    for (std::size_t o = full_end; o < o_end; ++o) rows_against(std::integral_constant<std::size_t, 1>{}, o);
+}
+
+/// Below this many weight bytes a Linear runs on the calling thread alone: handing work over and
+/// waiting for it costs about a microsecond, a 128 KiB matrix takes ~10 us to stream.
+inline constexpr std::size_t kParallelMinBytes = 128 * 1024;
+
+/// One Linear group split into chunks of output rows over a pool; each thread streams its own
+/// rows of W, every output element is summed exactly as on one thread.
+template <class Format, std::size_t Rows, std::size_t In, std::size_t Out> struct ParallelGroup {
+  const LinearWeights* lw;
+  const float* xs;
+  float* y;
+  std::size_t chunk_rows;
+  static void task(void* self, std::size_t item) noexcept {
+    const auto& job = *static_cast<const ParallelGroup*>(self);
+    const std::size_t begin = item * job.chunk_rows;
+    const std::size_t end = std::min(Out, begin + job.chunk_rows);
+    linear_group<Format, Rows, In, Out>(*job.lw, job.xs, job.y, begin, end);
+  }
+};
+
+template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
+inline void linear_group_on(const LinearWeights& lw, const float* xs, float* y, ThreadPool* pool) noexcept {
+  constexpr bool kWorthIt = In * Out * sizeof(typename Format::Element) >= kParallelMinBytes && Out >= 4 * kOutBlock;
+  if constexpr (kWorthIt) {
+    if (pool && pool->threads() > 1) {
+      // About four chunks per thread, so a thread that starts late is made up for by the others.
+      const std::size_t chunks = 4 * pool->threads();
+      const std::size_t rows = std::max<std::size_t>(kOutBlock, ((Out + chunks - 1) / chunks + kOutBlock - 1) / kOutBlock * kOutBlock);
+      ParallelGroup<Format, Rows, In, Out> job{&lw, xs, y, rows};
+      pool->run((Out + rows - 1) / rows, &ParallelGroup<Format, Rows, In, Out>::task, &job);
+      return;
+    }
+  } else {
+    (void)pool;
+  }
+  linear_group<Format, Rows, In, Out>(lw, xs, y);
 }
 
 template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
-inline void linear_format(const LinearWeights& lw, const float* x, float* y) noexcept {
+inline void linear_format(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
   if constexpr (Format::kPerLane == 1) {
-    linear_group<Format, Rows, In, Out>(lw, x, y);
+    linear_group_on<Format, Rows, In, Out>(lw, x, y, pool);
   } else {
     // As many rows per group as the 64 KiB buffer holds: W streams once while Rows x In fits.
     constexpr std::size_t kGroup = std::max<std::size_t>(1, std::min(Rows, kPrepBytes / (In * sizeof(float))));
@@ -251,25 +298,26 @@ inline void linear_format(const LinearWeights& lw, const float* x, float* y) noe
     alignas(64) float xs[kGroup * In];
     for (std::size_t g = 0; g < kFullGroups; ++g) {
       deinterleave_inputs<Format, kGroup, In>(x + g * kGroup * In, xs);
-      linear_group<Format, kGroup, In, Out>(lw, xs, y + g * kGroup * Out);
+      linear_group_on<Format, kGroup, In, Out>(lw, xs, y + g * kGroup * Out, pool);
     }
     if constexpr (kRest > 0) {
       deinterleave_inputs<Format, kRest, In>(x + kFullGroups * kGroup * In, xs);
-      linear_group<Format, kRest, In, Out>(lw, xs, y + kFullGroups * kGroup * Out);
+      linear_group_on<Format, kRest, In, Out>(lw, xs, y + kFullGroups * kGroup * Out, pool);
     }
   }
 }
 
 }  // namespace simd
 
-/// y (Rows x Out) = x (Rows x In) * W^T + bias. x and y must not overlap.
+/// y (Rows x Out) = x (Rows x In) * W^T + bias. x and y must not overlap. With a pool of more than
+/// one thread, a big enough W is split by output rows over it (bit-identical to one thread).
 template <std::size_t Rows, std::size_t In, std::size_t Out>
-inline void linear_forward(const LinearWeights& w, const float* x, float* y) noexcept {
+inline void linear_forward(const LinearWeights& w, const float* x, float* y, ThreadPool* pool = nullptr) noexcept {
   static_assert(Rows > 0 && In > 0 && Out > 0, "a Linear needs at least one row, input and output");
   switch (w.format) {
-    case WeightFormat::f32: simd::linear_format<simd::F32Format, Rows, In, Out>(w, x, y); break;
-    case WeightFormat::bf16: simd::linear_format<simd::Bf16Format, Rows, In, Out>(w, x, y); break;
-    case WeightFormat::i8: simd::linear_format<simd::I8Format, Rows, In, Out>(w, x, y); break;
+    case WeightFormat::f32: simd::linear_format<simd::F32Format, Rows, In, Out>(w, x, y, pool); break;
+    case WeightFormat::bf16: simd::linear_format<simd::Bf16Format, Rows, In, Out>(w, x, y, pool); break;
+    case WeightFormat::i8: simd::linear_format<simd::I8Format, Rows, In, Out>(w, x, y, pool); break;
   }
 }
 

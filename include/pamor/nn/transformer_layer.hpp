@@ -64,12 +64,14 @@ template <class Shape, NormPlacement Norm, Activation Act, AttentionMask Mask> c
   using Scratch = TransformerScratch<Shape>;
 
   TransformerLayer() = default;
-  explicit TransformerLayer(const TransformerLayerWeights& w, const std::string& what = "transformer layer")
-      : attention_(w.attention, what + ".attention"),
+  /// `pool` (optional) lends its threads to the layer's Linears.
+  explicit TransformerLayer(const TransformerLayerWeights& w, const std::string& what = "transformer layer",
+                            ThreadPool* pool = nullptr)
+      : attention_(w.attention, what + ".attention", pool),
         norm1_(w.norm1, what + ".norm1"),
         norm2_(w.norm2, what + ".norm2"),
-        ff_in_(w.ff_in, what + ".ff_in"),
-        ff_out_(w.ff_out, what + ".ff_out") {}
+        ff_in_(w.ff_in, what + ".ff_in", pool),
+        ff_out_(w.ff_out, what + ".ff_out", pool) {}
 
   void forward(Tokens& x, Scratch& s) const noexcept {
     if constexpr (Norm == NormPlacement::post) {
