@@ -14,74 +14,14 @@
 #include "pamor/nn/embedding.hpp"
 #include "pamor/nn/transformer_layer.hpp"
 
-// ---- counting allocator hooks (whole binary) ---------------------------------------------------
-// They are a matched pair by construction (every new is malloc, every delete free); GCC cannot see
-// that once they are inlined into each other.
-#if defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 11
-#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
-#endif
-namespace {
-std::atomic<long> g_allocations{0};
-}
-
-void* operator new(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n) { return operator new(n); }
-void* operator new(std::size_t n, const std::nothrow_t&) noexcept {
-  ++g_allocations;
-  return std::malloc(n ? n : 1);
-}
-void* operator new[](std::size_t n, const std::nothrow_t& t) noexcept { return operator new(n, t); }
-void* operator new(std::size_t n, std::align_val_t a) {
-  ++g_allocations;
-  const std::size_t align = std::size_t(a);
-  if (void* p = std::aligned_alloc(align, (n + align - 1) / align * align)) return p;
-  throw std::bad_alloc();
-}
-void* operator new[](std::size_t n, std::align_val_t a) { return operator new(n, a); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
-
-// malloc itself too (glibc's own entry points underneath), except under ASan, which owns malloc.
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-extern "C" void* malloc(std::size_t n) {
-  ++g_allocations;
-  return __libc_malloc(n);
-}
-extern "C" void* calloc(std::size_t n, std::size_t m) {
-  ++g_allocations;
-  return __libc_calloc(n, m);
-}
-extern "C" void* realloc(void* p, std::size_t n) {
-  ++g_allocations;
-  return __libc_realloc(p, n);
-}
-#define PAMOR_COUNTS_MALLOC 1
-#endif
+#include "../support/counting_allocator.hpp"
 
 namespace {
 
 namespace nn = pamor::nn;
 
-/// Counts allocations inside a scope with Eigen's guard on as well.
-struct NoAllocationScope {
-  long start = g_allocations.load();
-  NoAllocationScope() { Eigen::internal::set_is_malloc_allowed(false); }
-  ~NoAllocationScope() { Eigen::internal::set_is_malloc_allowed(true); }
-  long count() const { return g_allocations.load() - start; }
-};
+using pamor::test::g_allocations;
+using pamor::test::NoAllocationScope;
 
 /// Random parameter storage made before the counting starts (as a loaded file would be).
 struct Parameters {
