@@ -7,7 +7,8 @@ set(_pamor_nn_tests test_nn test_nn_no_alloc)
 
 # The same parity tests at the other x86 vector widths, so each lane count's code path (and not only
 # the build machine's) is checked: SSE2 (x86-64 baseline, 4 lanes) and AVX2 + FMA (8 lanes).
-if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+# (Not in sanitizer builds: the native variant already runs there, and these double the compile time.)
+if(NOT PAMOR_SANITIZE AND CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64)$" AND CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   pamor_add_test(test_nn_sse2 test_nn_parity.cpp test_linear_formats.cpp)
   pamor_add_test(test_nn_avx2 test_nn_parity.cpp test_linear_formats.cpp)
   target_compile_options(test_nn_avx2 PRIVATE -mavx2 -mfma)
