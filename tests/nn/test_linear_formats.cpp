@@ -196,6 +196,18 @@ TEST(ThreadPool, RunsEveryItemOnce) {
   EXPECT_THROW(nn::ThreadPool(0), pamor::Error);
 }
 
+// A job handed over right after construction, before the worker has even started, still completes
+// (a worker that read its starting epoch late used to miss that job and hang the caller).
+TEST(ThreadPool, FirstJobRightAfterConstruction) {
+  std::atomic<int> hits{0};
+  auto task = [](void* ctx, std::size_t) noexcept { static_cast<std::atomic<int>*>(ctx)->fetch_add(1); };
+  for (int round = 0; round < 200; ++round) {
+    nn::ThreadPool pool(2);
+    pool.run(8, task, &hits);
+  }
+  EXPECT_EQ(hits.load(), 200 * 8);
+}
+
 TEST(LinearFormats, ConstructionChecksThePointersItNeeds) {
   nn::LinearWeights w;
   EXPECT_THROW((nn::Linear<4, 4>(w, "x")), pamor::Error);

@@ -143,8 +143,15 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
   }
   const Stats t = summarize(ms);
   const Stats bw = read_bandwidth_gbs(threads, 5);
-  const double bytes = double(model::kSampleSteps) *
-                           double(tensor_bytes(text_file) + tensor_bytes(valence_file) + tensor_bytes(arousal_file)) +
+  // A prior's timestep MLP runs once per training step when it is built (prior.hpp), so its
+  // weights are not streamed per primitive and do not count towards the floor.
+  auto prior_bytes = [](const io::SafeTensors& f) {
+    std::size_t total = tensor_bytes(f);
+    for (const std::string& name : f.names())
+      if (name.rfind("time_in.", 0) == 0 || name.rfind("time_out.", 0) == 0) total -= f.info(name).end - f.info(name).begin;
+    return total;
+  };
+  const double bytes = double(model::kSampleSteps) * double(prior_bytes(text_file) + prior_bytes(valence_file) + prior_bytes(arousal_file)) +
                        double(tensor_bytes(mvae_file));
   const double floor_ms = bytes / (bw.median * 1e6);
   const std::vector<json::Value> baselines =

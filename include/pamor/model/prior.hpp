@@ -12,6 +12,7 @@
 #include <array>
 #include <cstddef>
 #include <string>
+#include <vector>
 
 #include "pamor/io/safetensors.hpp"
 #include "pamor/model/architecture.hpp"
@@ -60,6 +61,11 @@ template <class Motion, std::size_t CondDim> class Prior {
         latent_out_(nn::linear_weights<kWidth, kLatentDim>(f, "latent_out"), "latent_out", pool),
         null_token_(f.tensor<float>("null_token", {kWidth})),
         pos_(f.tensor<float>("pos", {kTokens, kWidth})) {
+    // The t token depends on the step alone: evaluated once per training step here (the same
+    // code as live, so the same bits), a row copy per step afterwards instead of 2 Linears and
+    // Width/2 double-precision sin/cos.
+    time_tokens_.resize(std::size_t(kTrainSteps) * kWidth);
+    for (int step = 0; step < kTrainSteps; ++step) time_.forward(step, time_tokens_.data() + std::size_t(step) * kWidth);
     for (std::size_t i = 0; i < Motion::kPriorLayers; ++i) {
       const std::string p = "layers." + std::to_string(i);
       const auto w = nn::torch_encoder_layer_weights<kWidth, Motion::kFF>(f, p);
@@ -92,7 +98,12 @@ template <class Motion, std::size_t CondDim> class Prior {
  private:
   // Tokens 1..4 of a sequence starting at `seq` (token 0 is filled by the caller).
   void embed_shared(int step, const float* history, const float* z_t, float* seq) const noexcept {
-    time_.forward(step, seq + 1 * kWidth);
+    if (step >= 0 && step < kTrainSteps && !time_tokens_.empty()) {
+      const float* t = time_tokens_.data() + std::size_t(step) * kWidth;
+      std::copy(t, t + kWidth, seq + 1 * kWidth);
+    } else {
+      time_.forward(step, seq + 1 * kWidth);
+    }
     history_in_.template forward<kHistoryFrames>(history, seq + 2 * kWidth);
     latent_in_.template forward<1>(z_t, seq + 4 * kWidth);
   }
@@ -119,6 +130,7 @@ template <class Motion, std::size_t CondDim> class Prior {
   nn::Linear<kWidth, kLatentDim> latent_out_;
   const float* null_token_ = nullptr;
   const float* pos_ = nullptr;
+  std::vector<float> time_tokens_;  ///< kTrainSteps x kWidth: time_(step) for every step
   std::array<Layer<2>, Motion::kPriorLayers> pair_layers_{};
   std::array<Layer<1>, Motion::kPriorLayers> single_layers_{};
 };

@@ -14,6 +14,10 @@
 // on a futex (Linux; elsewhere they yield), which costs the caller one wake-up syscall per job
 // that finds a worker asleep: in practice the first Linear of a primitive.
 //
+// The caller waits for every worker to check out of a job before it returns (so a job's fields
+// are never rewritten under a late worker): on a machine where other processes compete for the
+// cores, a descheduled worker stalls the caller, and two threads can then be slower than one.
+//
 // One pool serves one calling thread at a time: run() is not re-entrant and must not be called
 // from two threads at once (each Generator owns its pool). A pool of 1 thread starts no worker and
 // run() then simply loops; the layers skip the pool entirely in that case.
@@ -80,11 +84,17 @@ class ThreadPool {
     if (sleepers_.load(std::memory_order_seq_cst) > 0) wake_all();
     claim_and_run();
     const std::size_t workers = workers_.size();
-    while (checked_out_.load(std::memory_order_acquire) != workers) pause();
+    // A worker that has not checked out yet is normally mid-chunk on another core; on an
+    // oversubscribed machine it may be waiting for this core, so after a while give it up.
+    for (std::uint32_t spin = 0; checked_out_.load(std::memory_order_acquire) != workers; ++spin) {
+      if (spin < kSpinsBeforeYield) pause();
+      else std::this_thread::yield();
+    }
   }
 
  private:
   static constexpr std::uint32_t kSpinsBeforeSleep = 1u << 15;
+  static constexpr std::uint32_t kSpinsBeforeYield = 1u << 12;
 
   static void pause() noexcept {
 #if defined(__x86_64__) || defined(__i386__)
@@ -101,7 +111,9 @@ class ThreadPool {
   }
 
   void work() noexcept {
-    std::uint32_t seen = epoch_.load(std::memory_order_acquire);
+    // Epoch 0 is the one at construction: a worker that only gets going after the first run() has
+    // bumped it must still take part in that job, so it must not read its starting point.
+    std::uint32_t seen = 0;
     for (;;) {
       std::uint32_t now = wait_for_new_epoch(seen);
       seen = now;
