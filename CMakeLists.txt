@@ -22,7 +22,7 @@ endif()
 include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
-include(PamorDependencies)   # Eigen3, xsimd (with Debian's xtl work-around)
+include(PamorDependencies)   # Eigen3, xsimd (with Debian's xtl work-around), Threads
 include(PamorWarnings)
 include(PamorSimd)       # PAMOR_NATIVE, pamor_target_simd()
 
@@ -33,7 +33,7 @@ set_target_properties(pamor_core PROPERTIES EXPORT_NAME core)
 target_include_directories(pamor_core INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pamor_core INTERFACE Eigen3::Eigen xsimd)
+target_link_libraries(pamor_core INTERFACE Eigen3::Eigen xsimd Threads::Threads)  # the optional worker pool
 target_compile_features(pamor_core INTERFACE cxx_std_17)
 
 # Where the shipped data (robot model, fixtures) lives, for tools and tests in the build tree.

@@ -1,5 +1,5 @@
 // Counts every heap allocation of the test binary: operator new in all its forms and, on glibc
-// without AddressSanitizer (which owns malloc), malloc/calloc/realloc too. Include this header in
+// without AddressSanitizer or ThreadSanitizer (which own malloc), malloc/calloc/realloc too. Include this header in
 // exactly ONE source file of a test executable; wrap the code under test in a NoAllocationScope.
 #pragma once
 
@@ -49,7 +49,7 @@ void operator delete[](void* p, std::align_val_t) noexcept { std::free(p); }
 void operator delete(void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { std::free(p); }
 
-#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__) && !defined(__SANITIZE_THREAD__)
 extern "C" void* __libc_malloc(std::size_t);
 extern "C" void* __libc_calloc(std::size_t, std::size_t);
 extern "C" void* __libc_realloc(void*, std::size_t);
