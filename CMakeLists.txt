@@ -5,6 +5,7 @@ project(pamor VERSION 0.1.0 DESCRIPTION "Real-time parameterized affective motio
 option(PAMOR_BUILD_TOOLS "Build the pamor command-line program" ON)
 option(PAMOR_BUILD_TESTS "Build the tests" ON)
 option(PAMOR_BUILD_EXAMPLES "Build the examples (each also runs as a test)" ON)
+option(PAMOR_BUILD_BENCHMARKS "Build the micro-benchmarks in bench/ (pamor bench is part of the tools)" ON)
 option(PAMOR_WITH_MUJOCO "Build plugins/mujoco (needs libmujoco-dev)" ON)
 option(PAMOR_WITH_LCM "Build plugins/lcm (needs liblcm-dev)" ON)
 option(PAMOR_WITH_DDS "Build plugins/dds (needs CycloneDDS)" ON)
@@ -57,6 +58,10 @@ endif()
 if(PAMOR_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(PAMOR_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
 endif()
 
 if(PAMOR_BUILD_EXAMPLES)

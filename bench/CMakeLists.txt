@@ -1,7 +1,5 @@
-# Benchmarks (executables, not tests). Add to the top-level CMakeLists.txt:
-#   option(PAMOR_BUILD_BENCHMARKS "Build the benchmarks in bench/" ON)
-#   if(PAMOR_BUILD_BENCHMARKS) add_subdirectory(bench) endif()
-include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
+# Micro-benchmarks (executables, not tests; PAMOR_BUILD_BENCHMARKS): the Linear kernel per weight
+# format, and a primitive-sized layer stack, each against a read bandwidth measured in the same run.
 
 add_executable(bench_linear bench_linear.cpp)
 target_link_libraries(bench_linear PRIVATE pamor::core)
