@@ -3,7 +3,10 @@
 
 #include <sys/wait.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <vector>
 #include <fstream>
 #include <sstream>
 
@@ -36,7 +39,7 @@ Result pamor_cli(const std::string& args) {
 const std::string kClip = fixture("B_HandsUp.csv");  // 442 frames at 60 fps -> 148 frames at 20 Hz
 
 TEST(Cli, EveryCommandHasHelp) {
-  for (const char* c : {"fk", "features", "label", "stats"}) {
+  for (const char* c : {"fk", "features", "label", "stats", "resample"}) {
     const Result r = pamor_cli(std::string(c) + " --help");
     EXPECT_EQ(r.status, 0) << c;
     EXPECT_NE(r.output.find(std::string("pamor ") + c), std::string::npos) << r.output;
@@ -132,6 +135,34 @@ TEST(Cli, LabelAndStats) {
 }
 
 // Bad input: non-zero exit, one message naming the file (and line), and no output file left.
+TEST(Cli, ResampleKeepsTheSpanAndGroundsTheFeet) {
+  TempDir dir;
+  const std::string out = dir.file("r.csv"), k = dir.file("k.csv");
+  ASSERT_EQ(pamor_cli("resample --in " + kClip + " --fps 60 --fps-out 20 --out " + out).status, 0);
+  const auto in = pamor::read_numeric_csv(kClip, 36, pamor::CsvHeader::kNone);
+  auto r = pamor::read_numeric_csv(out, 36, pamor::CsvHeader::kNone);
+  ASSERT_EQ(r.rows(), 148u);  // 441 / 3 + 1: frames at t = 0, 0.05, ... 7.35 s
+  for (std::size_t t = 0; t < r.rows(); ++t)  // every third input frame, exactly (u = 0)
+    for (int c = 7; c < 36; ++c) ASSERT_NEAR(r.row(t)[c], in.row(3 * t)[c], 1e-12);
+
+  // --ground: the 5th percentile over frames of the lower ankle keypoint sits at 0.036 m, and only
+  // z moved, by one constant.
+  ASSERT_EQ(pamor_cli("resample --in " + kClip + " --fps 60 --fps-out 20 --ground --out " + out).status, 0);
+  const auto g = pamor::read_numeric_csv(out, 36, pamor::CsvHeader::kNone);
+  ASSERT_EQ(pamor_cli("fk --in " + out + " --fps 20 --out " + k).status, 0);
+  const auto kp = pamor::read_numeric_csv(k, 42, pamor::CsvHeader::kRequired);
+  std::vector<double> lowest;
+  for (std::size_t t = 0; t < kp.rows(); ++t) lowest.push_back(std::min(kp.row(t)[6 * 3 + 2], kp.row(t)[7 * 3 + 2]));
+  std::sort(lowest.begin(), lowest.end());
+  EXPECT_NEAR(lowest[lowest.size() / 20], 0.036, 1e-9);
+  const double dz = g.row(0)[2] - r.row(0)[2];
+  EXPECT_GT(std::abs(dz), 1e-3);  // the g1-moves clip floats ~2 cm: it really moved
+  for (std::size_t t = 0; t < g.rows(); ++t) {
+    EXPECT_NEAR(g.row(t)[2] - r.row(t)[2], dz, 1e-9);
+    for (int c : {0, 1, 3, 10, 35}) EXPECT_NEAR(g.row(t)[c], r.row(t)[c], 1e-12);
+  }
+}
+
 TEST(Cli, BadInputFailsCleanly) {
   TempDir dir;
   const std::string out = dir.file("out.csv");
@@ -164,6 +195,9 @@ TEST(Cli, BadInputFailsCleanly) {
       {"fk --in " + kClip + " --fps 60", 2, "missing --out"},
       {"fk --in " + kClip + " --fps 60 --out " + out + " --bogus 1", 2, "unknown option --bogus"},
       {"stats --fps 60 --out " + out, 2, "give at least one motion CSV"},
+      {"resample --in " + kClip + " --fps 60 --out " + out, 2, "missing --fps-out"},
+      {"resample --in " + kClip + " --fps 60 --fps-out 0 --out " + out, 2, "--fps-out must be positive"},
+      {"resample --in " + empty + " --fps 60 --fps-out 20 --out " + out, 1, "empty.csv: no frames"},
       {"fk --in " + kClip + " --fps 60 --out " + dir.file("no/such/dir/k.csv"), 1, "cannot open for writing"},
   };
   for (const Case& c : cases) {

@@ -44,6 +44,12 @@ const Command kCommands[] = {
      "cue statistics of a set of clips, as JSON",
      "  --fps F      the rate of every listed clip; each is resampled to 20 Hz first\n"
      "  --out S.json {\"mean\":{\"s\",\"bz\",\"theta\",\"speed\",\"accel\"},\"std\":{...},\"q_v\":[q10,q90],\"q_a\":[q10,q90]}\n"},
+    {"resample", pamor::cli::cmd_resample, "pamor resample --in M.csv --fps F --fps-out R --out M2.csv [--ground]",
+     "resample a motion CSV (linear for positions and angles, slerp for the root orientation)",
+     "  --in M.csv --fps F   the input and its rate\n"
+     "  --fps-out R          the output rate; frames at t = k / R for every k with t within the clip\n"
+     "  --ground             shift the clip vertically so its feet stand on z = 0: the 5th percentile over\n"
+     "                       frames of the lower ankle keypoint is put at 0.036 m, its height standing flat\n"},
     {"bench", pamor::cli::cmd_bench,
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
      "time whole primitives on random weights against the read-bandwidth floor measured in the same run",

@@ -1,0 +1,51 @@
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "pamor/kinematics/forward_kinematics.hpp"
+#include "pamor/motion/motion_csv.hpp"
+#include "pamor/motion/resample.hpp"
+
+namespace pamor::cli {
+
+namespace {
+
+/// Height of the ankle-roll origin above the sole when the foot stands flat (DESIGN 2.4).
+constexpr double kAnkleHeightFlat = 0.036;
+
+/// The vertical shift that puts the clip's feet on z = 0: the 5th percentile over frames of the
+/// lower ankle keypoint goes to its flat-standing height. A percentile, not the minimum, so that one
+/// tilted-foot frame does not lift the whole clip; not per frame, so jumps stay jumps.
+double ground_shift(const Motion& m) {
+  const G1Kinematics<double> fk;
+  std::vector<double> lowest;
+  lowest.reserve(m.frames.size());
+  for (const Pose& p : m.frames) {
+    const auto k = fk.keypoints(p);
+    lowest.push_back(std::min(k[kLeftAnkle].z(), k[kRightAnkle].z()));
+  }
+  const std::size_t at = lowest.size() / 20;
+  std::nth_element(lowest.begin(), lowest.begin() + std::ptrdiff_t(at), lowest.end());
+  return kAnkleHeightFlat - lowest[at];
+}
+
+}  // namespace
+
+int cmd_resample(int argc, char** argv) {
+  const Args args(argc, argv, {"--in", "--fps", "--fps-out", "--out"}, {"--ground"});
+  const double fps_out = args.number("--fps-out", true);
+  if (!(fps_out > 0.0 && fps_out <= 10000.0)) throw UsageError("--fps-out must be in (0, 10000]");
+  const std::string in = args.str("--in");
+  Motion m = resample(read_motion_csv(in, args.number("--fps", true)), fps_out);
+  if (m.frames.empty()) throw Error(in + ": no frames");
+  if (args.flag("--ground")) {
+    const double dz = ground_shift(m);
+    for (Pose& p : m.frames) p.root_pos.z() += dz;
+  }
+  write_motion_csv(args.str("--out"), m);
+  return 0;
+}
+
+}  // namespace pamor::cli
