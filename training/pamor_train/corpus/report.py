@@ -1,0 +1,124 @@
+"""The corpus report: counts, what was dropped and why, retargeting quality, and the per-style
+affect table (mean and spread of measured valence and arousal for every Bandai style)."""
+import math
+from collections import Counter, defaultdict
+from typing import Dict, List
+
+import numpy as np
+
+
+def _numeric_leaves(d, prefix=""):
+    for k, v in d.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, bool):
+            continue
+        if isinstance(v, (int, float)) and math.isfinite(v):
+            yield key, float(v)
+        elif isinstance(v, dict):
+            yield from _numeric_leaves(v, key + ".")
+
+
+def _spearman(x, y) -> float:
+    rx, ry = np.argsort(np.argsort(x)), np.argsort(np.argsort(y))
+    if np.std(rx) == 0 or np.std(ry) == 0:
+        return float("nan")
+    return float(np.corrcoef(rx, ry)[0, 1])
+
+
+def style_table(records: List[dict], windows: np.ndarray, window_va: np.ndarray, expected: Dict) -> List[dict]:
+    """Per (dataset, style): the labels of non-overlapping windows (stride 8) of its segments."""
+    per = defaultdict(list)
+    clips = defaultdict(set)
+    for (seq, start), lab in zip(windows, window_va):
+        r = records[seq]
+        if r["kind"] != "segment" or not r["source"].startswith("bandai") or start % 8:
+            continue
+        per[(r["source"], r["style"])].append(lab)
+        clips[(r["source"], r["style"])].add(r["clip"])
+    rows = []
+    for (src, style), labs in sorted(per.items()):
+        labs = np.asarray(labs)
+        rows.append({"source": src, "style": style, "clips": len(clips[(src, style)]), "windows": len(labs),
+                     "v_mean": float(labs[:, 0].mean()), "v_std": float(labs[:, 0].std()),
+                     "a_mean": float(labs[:, 1].mean()), "a_std": float(labs[:, 1].std()),
+                     "expected": expected.get(style)})
+    return rows
+
+
+def build_report(records, va_all, window_va, windows, actions, drops, retarget_reports, clips) -> dict:
+    seg = [r for r in records if r["kind"] == "segment"]
+    chains = [r for r in records if r["kind"] == "chain"]
+    counts = {
+        "clips_catalogued": len(clips),
+        "clips_dropped": len({k for k in drops if not k.startswith("chain_")}),
+        "segments": len(seg), "chains": len(chains), "sequences": len(records),
+        "frames": int(sum(r["frames"] for r in records)),
+        "windows": int(len(windows)),
+        "hours_at_20hz": round(sum(r["frames"] for r in records) / 20.0 / 3600.0, 3),
+        "by_split": {side: {"segments": sum(1 for r in seg if r["split"] == side),
+                            "chains": sum(1 for r in chains if r["split"] == side),
+                            "frames": int(sum(r["frames"] for r in records if r["split"] == side))}
+                     for side in ("train", "held_out")},
+        "segments_by_action": dict(Counter(r["action_name"] for r in seg)),
+        "segments_by_source": dict(Counter(r["source"] for r in seg)),
+    }
+    drop_summary = defaultdict(Counter)
+    for k, d in drops.items():
+        for reason in d["reasons"] or ["unspecified"]:
+            drop_summary[d["stage"]][reason] += 1
+    quality = {}
+    if retarget_reports:
+        leaves = defaultdict(list)
+        for rep in retarget_reports.values():
+            for key, v in _numeric_leaves(rep):
+                leaves[key].append(v)
+        quality = {k: {"mean": float(np.mean(v)), "max": float(np.max(v)), "min": float(np.min(v))} for k, v in sorted(leaves.items())}
+        quality["passed"] = sum(1 for r in retarget_reports.values() if r.get("pass"))
+        quality["clips"] = len(retarget_reports)
+    styles = style_table(records, windows, window_va, actions.expected_va)
+    with_exp = [r for r in styles if r["expected"] is not None]
+    agreement = {}
+    if len(with_exp) >= 3:
+        agreement = {"styles": len(with_exp),
+                     "spearman_v": _spearman([r["expected"][0] for r in with_exp], [r["v_mean"] for r in with_exp]),
+                     "spearman_a": _spearman([r["expected"][1] for r in with_exp], [r["a_mean"] for r in with_exp])}
+    return {"counts": counts, "dropped": {k: dict(v) for k, v in drop_summary.items()},
+            "dropped_items": drops, "retarget_quality": quality, "styles": styles,
+            "style_agreement_with_expected": agreement}
+
+
+def style_figure(report: dict, path: str) -> None:
+    """The valence-arousal plane: each Bandai style's mean (± 1 std) and, where one is proposed, its
+    expected position joined to it."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(7.5, 7))
+    colours = {"bandai-1": "tab:blue", "bandai-2": "tab:orange"}
+    for r in report["styles"]:
+        c = colours.get(r["source"], "k")
+        ax.errorbar(r["v_mean"], r["a_mean"], xerr=r["v_std"], yerr=r["a_std"], fmt="o", color=c, alpha=0.8,
+                    elinewidth=0.8, capsize=2)
+        ax.annotate(r["style"], (r["v_mean"], r["a_mean"]), textcoords="offset points", xytext=(4, 4), fontsize=8, color=c)
+        if r["expected"] is not None:
+            ex, ey = r["expected"]
+            ax.plot([ex], [ey], marker="x", color=c, alpha=0.6)
+            ax.plot([ex, r["v_mean"]], [ey, r["a_mean"]], color=c, alpha=0.3, lw=0.8, ls="--")
+    for src, c in colours.items():
+        ax.plot([], [], "o", color=c, label=f"{src}: measured mean ± std")
+    ax.plot([], [], "x", color="gray", label="expected (motion-data.md 1.10)")
+    ax.axhline(0, color="gray", lw=0.5)
+    ax.axvline(0, color="gray", lw=0.5)
+    ax.set_xlim(-1.05, 1.05)
+    ax.set_ylim(-1.05, 1.05)
+    ax.set_xlabel("valence (measured)")
+    ax.set_ylabel("arousal (measured)")
+    ax.set_title("Bandai styles on the G1: measured valence-arousal per 400 ms window")
+    ax.legend(loc="lower left", fontsize=8)
+    ax.set_aspect("equal")
+    fig.tight_layout()
+    tmp = path + ".partial.png"
+    fig.savefig(tmp, dpi=110)
+    plt.close(fig)
+    import os
+    os.replace(tmp, path)
