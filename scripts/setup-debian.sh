@@ -6,7 +6,7 @@ set -euo pipefail
 declare -A GROUP=(
   [build]="cmake ninja-build g++ libeigen3-dev libxsimd-dev libgtest-dev libgmock-dev"
   [mujoco]="libmujoco-dev"
-  [python]="python3-numpy python3-torch python3-regex libopenblas0-openmp"
+  [python]="python3-numpy python3-torch python3-regex python3-matplotlib libopenblas0-openmp"
 )
 groups=("$@")
 [ ${#groups[@]} -eq 0 ] && groups=(all)

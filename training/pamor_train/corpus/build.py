@@ -190,9 +190,6 @@ def main(argv=None) -> int:
     actions = actions_mod.load(a.actions)
     work = a.work or a.out.rstrip("/") + "-work"
     os.makedirs(work, exist_ok=True)
-    for cmd in ["resample", "label", "stats"] + ([] if a.no_bandai else ["retarget"]) + ([] if a.skip_mujoco_check else ["check"]):
-        if not pamor.has_command(cmd):
-            raise ToolError(f"{pamor.exe} has no '{cmd}' command" + (" (built without the MuJoCo plugin? use --skip-mujoco-check)" if cmd == "check" else ""))
 
     clips: List[sources.Clip] = []
     found = {}
@@ -222,6 +219,9 @@ def main(argv=None) -> int:
 
     bandai_in = [c for c in used if c.source.startswith("bandai")]
     g1_in = [c for c in used if c.source == "g1-moves"]
+    for cmd in ["resample", "label", "stats"] + (["retarget"] if bandai_in else []) + ([] if a.skip_mujoco_check else ["check"]):
+        if not pamor.has_command(cmd):
+            raise ToolError(f"{pamor.exe} has no '{cmd}' command" + (" (built without the MuJoCo plugin? use --skip-mujoco-check)" if cmd == "check" else ""))
     retarget_reports, retarget_wall = {}, 0.0
     bandai = []
     if bandai_in:
