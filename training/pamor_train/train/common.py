@@ -1,0 +1,105 @@
+"""What every training stage shares: seeds, threads, progress with rate and ETA, resumable
+checkpoints (written atomically), the loss log and its PNG curve."""
+import json
+import math
+import os
+import random
+import sys
+import time
+from typing import Dict, List, Optional
+
+import numpy as np
+import torch
+
+
+def setup(seed: int, threads: Optional[int]) -> torch.device:
+    random.seed(seed)
+    np.random.seed(seed)
+    torch.manual_seed(seed)
+    if threads:
+        torch.set_num_threads(threads)
+    return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+
+
+class Progress:
+    """A one-line progress bar on stderr: step/total, loss, steps/s, elapsed and ETA."""
+
+    def __init__(self, total: int, what: str, start: int = 0):
+        self.total, self.what, self.start = total, what, start
+        self.t0 = time.time()
+        self.last = 0.0
+
+    def update(self, step: int, info: Dict[str, float], force: bool = False) -> None:
+        now = time.time()
+        if not force and now - self.last < 2.0 and step != self.total:
+            return
+        self.last = now
+        el = now - self.t0
+        rate = (step - self.start) / el if el > 0 else 0.0
+        eta = (self.total - step) / rate if rate > 0 else float("nan")
+        frac = step / self.total if self.total else 1.0
+        bar = "#" * int(30 * frac) + "-" * (30 - int(30 * frac))
+        vals = " ".join(f"{k} {v:.4g}" for k, v in info.items())
+        end = "\r" if sys.stderr.isatty() and step != self.total else "\n"
+        print(f"[{self.what}] [{bar}] {step}/{self.total} {vals} | {rate:.2f} it/s, {el / 60:.1f} min, ETA {eta / 60:.1f} min",
+              end=end, file=sys.stderr, flush=True)
+
+
+def save_checkpoint(path: str, state: dict) -> None:
+    tmp = path + ".partial"
+    torch.save(state, tmp)
+    os.replace(tmp, path)
+
+
+def load_checkpoint(path: str) -> Optional[dict]:
+    if not os.path.exists(path):
+        return None
+    return torch.load(path, map_location="cpu")
+
+
+class LossLog:
+    """Losses per logged step, kept in the checkpoint and written as JSON lines + a PNG curve."""
+
+    def __init__(self, rows: Optional[List[dict]] = None):
+        self.rows = rows or []
+
+    def add(self, step: int, **values: float) -> None:
+        self.rows.append({"step": step, **{k: float(v) for k, v in values.items()}})
+
+    def write(self, out_dir: str, name: str) -> None:
+        with open(os.path.join(out_dir, f"{name}_losses.jsonl.partial"), "w", encoding="utf-8") as f:
+            for r in self.rows:
+                f.write(json.dumps(r) + "\n")
+        os.replace(os.path.join(out_dir, f"{name}_losses.jsonl.partial"), os.path.join(out_dir, f"{name}_losses.jsonl"))
+        try:
+            import matplotlib
+            matplotlib.use("Agg")
+            import matplotlib.pyplot as plt
+        except ImportError:
+            return
+        keys = [k for k in self.rows[0] if k != "step"] if self.rows else []
+        if not keys:
+            return
+        fig, axes = plt.subplots(1, len(keys), figsize=(3.2 * len(keys), 2.8), squeeze=False)
+        steps = [r["step"] for r in self.rows]
+        for ax, k in zip(axes[0], keys):
+            v = [r.get(k, math.nan) for r in self.rows]
+            ax.plot(steps, v, lw=0.8)
+            if all(x > 0 for x in v if not math.isnan(x)):
+                ax.set_yscale("log")
+            ax.set_title(k, fontsize=9)
+            ax.set_xlabel("step", fontsize=8)
+            ax.tick_params(labelsize=7)
+        fig.suptitle(name, fontsize=10)
+        fig.tight_layout()
+        tmp = os.path.join(out_dir, f"{name}_losses.partial.png")
+        fig.savefig(tmp, dpi=100)
+        plt.close(fig)
+        os.replace(tmp, os.path.join(out_dir, f"{name}_losses.png"))
+
+
+def cosine_lr(step: int, total: int, base: float, warmup: int) -> float:
+    if step < warmup:
+        return base * (step + 1) / warmup
+    p = (step - warmup) / max(1, total - warmup)
+    return base * (0.1 + 0.9 * 0.5 * (1 + math.cos(math.pi * min(p, 1.0))))

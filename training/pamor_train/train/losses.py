@@ -1,0 +1,34 @@
+"""The decoded-motion terms shared by the MVAE and the priors (DESIGN 2.6): forward-kinematic
+positions and temporal differences of future frames."""
+import torch
+
+from .. import features as F
+from ..kinematics import keypoints
+
+
+def decode_batch(feat: torch.Tensor) -> tuple:
+    """Batched features.decode from the origin facing +x: [B, M, 69] -> root_pos [B, M, 3],
+    root_quat [B, M, 4], q [B, M, 29]. Both prediction and target start from the same place, so
+    their keypoints differ only by what the features differ by."""
+    b = feat.shape[0]
+    yaw = torch.cumsum(feat[..., F.D_YAW], dim=1)
+    yaw_prev = torch.cat([torch.zeros(b, 1, dtype=feat.dtype, device=feat.device), yaw[:, :-1]], dim=1)
+    xy = torch.cumsum(F._rotate_z(feat[..., F.D_ROOT], yaw_prev), dim=1)
+    root_pos = torch.cat([xy, feat[..., F.ROOT_Z:F.ROOT_Z + 1]], dim=-1)
+    roll = torch.atan2(feat[..., F.SIN_ROLL], feat[..., F.COS_ROLL])
+    pitch = torch.atan2(feat[..., F.SIN_PITCH], feat[..., F.COS_PITCH])
+    return root_pos, F.ypr_to_quat_xyzw(yaw, pitch, roll), feat[..., F.Q]
+
+
+def motion_terms(pred_norm: torch.Tensor, target_norm: torch.Tensor, history_norm: torch.Tensor, norm) -> dict:
+    """pred/target [B, F, 69] normalised future frames, history [B, H, 69] normalised.
+    fk: mean squared keypoint distance (m^2); tdiff: squared error of the frame-to-frame changes
+    (normalised units), the first one taken from the last history frame."""
+    pred, target = norm.denormalize(pred_norm), norm.denormalize(target_norm)
+    kp_p = keypoints(*decode_batch(pred))
+    kp_t = keypoints(*decode_batch(target))
+    fk = ((kp_p - kp_t) ** 2).sum(-1).mean()
+    last = history_norm[:, -1:]
+    dp = torch.diff(torch.cat([last, pred_norm], dim=1), dim=1)
+    dt = torch.diff(torch.cat([last, target_norm], dim=1), dim=1)
+    return {"fk": fk, "tdiff": ((dp - dt) ** 2).mean()}
