@@ -51,3 +51,13 @@ target_compile_definitions(test_precision PRIVATE PAMOR_GOLDEN_DIR="${golden_dir
 pamor_target_warnings(test_precision)
 pamor_target_simd(test_precision)
 gtest_discover_tests(test_precision DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)
+
+# `pamor generate` on the tiny random model of the golden fixture.
+if(TARGET pamor)
+  add_executable(test_generate_cli test_generate_cli.cpp)
+  target_link_libraries(test_generate_cli PRIVATE pamor::core GTest::gtest_main)
+  target_compile_definitions(test_generate_cli PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_EXE="$<TARGET_FILE:pamor>")
+  pamor_target_warnings(test_generate_cli)
+  add_dependencies(test_generate_cli pamor)
+  gtest_discover_tests(test_generate_cli DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)
+endif()

@@ -2,6 +2,7 @@
 // repeated options and missing values are usage errors.
 #pragma once
 
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <map>
@@ -57,6 +58,18 @@ class Args {
     const double v = std::strtod(s.c_str(), &end);
     if (s.empty() || *end != '\0' || !std::isfinite(v)) throw UsageError(name + " must be a number, got '" + s + "'");
     if (positive && !(v > 0)) throw UsageError(name + " must be positive, got " + s);
+    return v;
+  }
+
+  /// A whole number in [lo, hi], or `fallback` when the option is absent.
+  long long integer(const std::string& name, long long fallback, long long lo, long long hi) const {
+    if (!has(name)) return fallback;
+    const std::string s = str(name);
+    char* end = nullptr;
+    errno = 0;
+    const long long v = std::strtoll(s.c_str(), &end, 10);
+    if (s.empty() || *end != '\0' || errno == ERANGE) throw UsageError(name + " must be a whole number, got '" + s + "'");
+    if (v < lo || v > hi) throw UsageError(name + " must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " + s);
     return v;
   }
 

@@ -50,6 +50,22 @@ const Command kCommands[] = {
      "  --fps-out R          the output rate; frames at t = k / R for every k with t within the clip\n"
      "  --ground             shift the clip vertically so its feet stand on z = 0: the 5th percentile over\n"
      "                       frames of the lower ankle keypoint is put at 0.036 m, its height standing flat\n"},
+    {"generate", pamor::cli::cmd_generate,
+     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json]",
+     "roll a model out: whole-body G1 motion for an action and an affect, with edits while it moves",
+     "  --model DIR          a model folder (weights/pamor-small); every file is checked against its manifest\n"
+     "  --prompt TEXT        the action in words, e.g. \"wave right hand\"\n"
+     "  --valence, --arousal the affect in [-1, 1] (default 0, 0)\n"
+     "  --seconds S          how much motion (default 10), in whole 400 ms primitives\n"
+     "  --seed N             the noise seed (default 1): same seed, same machine -> the same motion\n"
+     "  --out M.csv          a motion CSV (36 columns) at --fps (default 20; resampled otherwise)\n"
+     "  --script E.json      edits during the rollout, each applied at the first primitive starting at or after\n"
+     "                       its time: [{\"t\": 4.0, \"prompt\": \"bow\"}, {\"t\": 6.0, \"valence\": -0.6}]; values\n"
+     "                       outside [-1, 1] are clamped, as live commands are\n"
+     "  --threads N          threads for the networks (default 1)\n"
+     "  --tokenizer FILE     CLIP merges (default: the model folder's clip_bpe_merges.txt)\n"
+     "  Prints, per primitive, the commanded valence/arousal and those the labeller measures on the motion\n"
+     "  generated (with the model's own statistics), then the time per primitive.\n"},
     {"bench", pamor::cli::cmd_bench,
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
      "time whole primitives on random weights against the read-bandwidth floor measured in the same run",

@@ -12,6 +12,7 @@ import argparse
 import hashlib
 import json
 import os
+import shutil
 import sys
 from typing import Dict, Optional
 
@@ -37,6 +38,10 @@ FILES = {
     "prior_arousal": "prior_arousal.safetensors",
 }
 SCHEDULE_TENSOR = "diffusion.alphas_cumprod"
+# The C++ tokenizer's merges travel with every model folder (with CLIP's MIT licence), so a model
+# folder is all a robot needs.
+TEXT_ASSETS = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", "..", "assets", "text"))
+TOKENIZER_FILES = ("clip_bpe_merges.txt", "LICENSE-CLIP")
 
 
 class ModelBundle(dict):
@@ -78,6 +83,8 @@ def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained") -> 
         tensors = _state(prior)
         tensors[SCHEDULE_TENSOR] = abar
         safetensors_io.save(os.path.join(out_dir, FILES["prior_" + cond]), tensors, _metadata("prior", prior.cfg))
+    for name in TOKENIZER_FILES:
+        shutil.copyfile(os.path.join(TEXT_ASSETS, name), os.path.join(out_dir, name))
     files = {"mvae": FILES["mvae"], "text_encoder": FILES["text_encoder"],
              "priors": {c: FILES["prior_" + c] for c in C.PRIOR_CONDITIONS if c in bundle["priors"]}}
     all_files = [files["mvae"], files["text_encoder"], *files["priors"].values()]
@@ -92,7 +99,8 @@ def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained") -> 
         "features": cfg.mvae.features,
         "latent": cfg.mvae.latent,
         "joint_order": list(JOINT_ORDER),
-        "tokenizer": {"type": "clip-bpe", "vocab_size": cfg.text_encoder.vocab, "context": cfg.text_encoder.context},
+        "tokenizer": {"type": "clip-bpe", "vocab_size": cfg.text_encoder.vocab, "context": cfg.text_encoder.context,
+                      "merges": TOKENIZER_FILES[0]},
         "diffusion": {
             "schedule": "cosine",
             "cosine_s": cfg.diffusion.cosine_s,
@@ -106,7 +114,7 @@ def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained") -> 
                          "arousal": cfg.diffusion.guidance[2]},
         },
         "components": files,
-        "sha256": {name: _sha256(os.path.join(out_dir, name)) for name in all_files},
+        "sha256": {name: _sha256(os.path.join(out_dir, name)) for name in all_files + [TOKENIZER_FILES[0]]},
     }
     tmp = os.path.join(out_dir, ".manifest.json.tmp")
     with open(tmp, "w") as f:

@@ -33,11 +33,17 @@ class ExportTest(unittest.TestCase):
     def test_files_and_manifest(self):
         self.assertEqual(sorted(os.listdir(self.dir)), sorted([
             "manifest.json", "mvae.safetensors", "text_encoder.safetensors",
-            "prior_text.safetensors", "prior_valence.safetensors", "prior_arousal.safetensors"]))
+            "prior_text.safetensors", "prior_valence.safetensors", "prior_arousal.safetensors",
+            "clip_bpe_merges.txt", "LICENSE-CLIP"]))
         m = json.loads(Path(self.dir, "manifest.json").read_text())
         self.assertEqual((m["format"], m["format_version"], m["fps"]), ("pamor", 1, 20))
         self.assertEqual(m["joint_order"], list(JOINT_ORDER))
         self.assertEqual(m["diffusion"]["timesteps"], list(range(0, 100, 11)))
+        # The tokenizer's merges travel with the model, byte for byte, under its digest.
+        self.assertEqual(m["tokenizer"]["merges"], "clip_bpe_merges.txt")
+        self.assertEqual(Path(self.dir, "clip_bpe_merges.txt").read_bytes(),
+                         Path(__file__).parents[2].joinpath("assets", "text", "clip_bpe_merges.txt").read_bytes())
+        self.assertIn("clip_bpe_merges.txt", m["sha256"])
         self.assertEqual(m["components"]["priors"], {"text": "prior_text.safetensors",
                                                      "valence": "prior_valence.safetensors",
                                                      "arousal": "prior_arousal.safetensors"})

@@ -1,0 +1,165 @@
+// `pamor generate` on a random tiny model (the golden fixture's): the script's edits land on the
+// right primitives, the measured affect it prints is the labeller's on the motion it wrote, the
+// output is deterministic per seed, and bad input fails cleanly without output.
+#include <gtest/gtest.h>
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "pamor/affect/va_labeller.hpp"
+#include "pamor/model/model_folder.hpp"
+#include "pamor/motion/motion_csv.hpp"
+
+namespace {
+
+const std::string kModel = std::string(PAMOR_GOLDEN_DIR) + "/tiny";
+
+struct Result {
+  int status;
+  std::string output;
+};
+
+Result run(const std::string& args) {
+  const std::string cmd = std::string(PAMOR_EXE) + " generate " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int st = pclose(p);
+  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+}
+
+struct TempDir {
+  std::string path;
+  TempDir() {
+    char tmpl[] = "/tmp/pamor-generate-XXXXXX";
+    path = mkdtemp(tmpl);
+  }
+  ~TempDir() { std::system(("rm -rf " + path).c_str()); }
+  std::string file(const std::string& name) const { return path + "/" + name; }
+  std::string write(const std::string& name, const std::string& text) const {
+    std::ofstream(file(name)) << text;
+    return file(name);
+  }
+};
+
+bool exists(const std::string& p) {
+  struct stat st;
+  return stat(p.c_str(), &st) == 0;
+}
+
+std::string slurp(const std::string& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+struct Row {
+  int k;
+  double t, v_cmd, v_meas, a_cmd, a_meas;
+  std::string prompt;
+};
+
+std::vector<Row> table(const std::string& out) {
+  std::vector<Row> rows;
+  std::istringstream in(out);
+  std::string line;
+  while (std::getline(in, line)) {
+    Row r;
+    char prompt[256] = "";
+    if (std::sscanf(line.c_str(), "%d %lf %lf / %lf %lf / %lf %255[^\n]", &r.k, &r.t, &r.v_cmd, &r.v_meas, &r.a_cmd, &r.a_meas, prompt) >= 6) {
+      r.prompt = prompt;
+      while (!r.prompt.empty() && r.prompt.front() == ' ') r.prompt.erase(r.prompt.begin());
+      rows.push_back(r);
+    }
+  }
+  return rows;
+}
+
+TEST(GenerateCli, ScriptEditsMeasuredAffectAndDeterminism) {
+  TempDir dir;
+  const std::string script = dir.write("e.json", R"([{"t": 2.0, "valence": -0.6, "arousal": 3}, {"t": 1.1, "prompt": "bow"}])");
+  const std::string base = "--model " + kModel + " --prompt \"wave right hand\" --valence 0.7 --arousal 0.5 --seconds 3 --script " + script;
+  const Result r = run(base + " --seed 3 --out " + dir.file("a.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  const std::vector<Row> rows = table(r.output);
+  ASSERT_EQ(rows.size(), 8u) << r.output;  // ceil(3 / 0.4)
+  for (const Row& row : rows) {
+    EXPECT_NEAR(row.t, 0.4 * row.k, 1e-9);
+    // Edits apply at the first primitive starting at or after their time: bow at 1.2 s, affect at 2.0 s.
+    EXPECT_EQ(row.v_cmd, row.k < 5 ? 0.7 : -0.6) << row.k;
+    EXPECT_EQ(row.a_cmd, row.k < 5 ? 0.5 : 1.0) << row.k;  // 3 is clamped to 1
+    EXPECT_EQ(row.prompt, row.k == 0 ? "wave right hand" : row.k == 3 ? "bow" : "") << row.k;
+  }
+
+  // What it printed as measured is the labeller on the motion it wrote (history = the standing start).
+  const pamor::Motion m = pamor::read_motion_csv(dir.file("a.csv"), 20.0);
+  ASSERT_EQ(m.frames.size(), 64u);
+  const pamor::affect::VaStats stats = pamor::model::ModelFolder::open(kModel).va_stats;
+  pamor::Pose start;
+  start.root_pos = pamor::Vec3<double>(0, 0, 0.793f);
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    std::vector<pamor::Pose> w;
+    for (int h = 2; h > 0; --h) w.push_back(k == 0 ? start : m.frames[8 * k - std::size_t(h)]);
+    for (std::size_t f = 0; f < 8; ++f) w.push_back(m.frames[8 * k + f]);
+    double v = 0, a = 0;
+    for (const auto& c : pamor::affect::compute_cues(w, 20.0)) {
+      const auto l = pamor::affect::label_frame(c, stats);
+      v += l.v / 8.0, a += l.a / 8.0;
+    }
+    EXPECT_NEAR(rows[k].v_meas, v, 0.006) << k;  // printed with 2 decimals; the CSV holds 9 digits
+    EXPECT_NEAR(rows[k].a_meas, a, 0.006) << k;
+  }
+
+  ASSERT_EQ(run(base + " --seed 3 --out " + dir.file("b.csv")).status, 0);
+  EXPECT_EQ(slurp(dir.file("a.csv")), slurp(dir.file("b.csv")));
+  ASSERT_EQ(run(base + " --seed 4 --out " + dir.file("c.csv")).status, 0);
+  EXPECT_NE(slurp(dir.file("a.csv")), slurp(dir.file("c.csv")));
+
+  // --fps resamples: 64 frames at 20 Hz span 3.15 s -> 158 frames at 50 Hz.
+  ASSERT_EQ(run(base + " --seed 3 --fps 50 --out " + dir.file("d.csv")).status, 0);
+  EXPECT_EQ(pamor::read_motion_csv(dir.file("d.csv"), 50.0).frames.size(), 158u);
+}
+
+TEST(GenerateCli, BadInputFailsCleanly) {
+  TempDir dir;
+  const std::string out = dir.file("out.csv");
+  const std::string ok = "--model " + kModel + " --prompt walk --out " + out;
+  struct Case {
+    std::string args;
+    int status;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"--model " + dir.file("none") + " --prompt walk --out " + out, 1, "none/manifest.json: cannot open"},
+      {ok + " --valence 1.5", 2, "--valence must be in [-1, 1]"},
+      {ok + " --arousal nan", 2, "--arousal must be a number"},
+      {ok + " --seed -1", 2, "--seed must be in"},
+      {ok + " --seconds 0", 2, "--seconds must be positive"},
+      {"--model " + kModel + " --out " + out, 2, "missing --prompt"},
+      {ok + " --script " + dir.write("s1.json", "{\"t\": 1}"), 1, "a script is a JSON array"},
+      {ok + " --script " + dir.write("s2.json", "[{\"prompt\": \"bow\"}]"), 1, "edit 0 has no \"t\""},
+      {ok + " --script " + dir.write("s3.json", "[{\"t\": 1, \"speed\": 2}]"), 1, "unknown key \"speed\""},
+      {ok + " --script " + dir.write("s4.json", "[{\"t\": -1, \"valence\": 0}]"), 1, "\"t\" must be a number >= 0"},
+      {ok + " --script " + dir.write("s5.json", "[{\"t\": 1}]"), 1, "changes nothing"},
+      {ok + " --script " + dir.write("s6.json", "[{\"t\": 1, \"valence\": 0"), 1, "s6.json"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run(c.args);
+    EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(exists(out)) << c.args;
+    EXPECT_FALSE(exists(out + ".partial")) << c.args;
+  }
+}
+
+}  // namespace
