@@ -6,6 +6,7 @@ add_executable(pamor
   pamor/cmd_label.cpp
   pamor/cmd_resample.cpp
   pamor/cmd_generate.cpp
+  pamor/cmd_info.cpp
   pamor/cmd_bench.cpp
   pamor/cmd_quantize.cpp)
 target_link_libraries(pamor PRIVATE pamor::core)

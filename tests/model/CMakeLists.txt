@@ -52,12 +52,18 @@ pamor_target_warnings(test_precision)
 pamor_target_simd(test_precision)
 gtest_discover_tests(test_precision DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)
 
-# `pamor generate` on the tiny random model of the golden fixture.
+# `pamor generate` and `pamor info` on the tiny random model of the golden fixture (a copy of it
+# with self-test vectors for info --selftest).
+add_test(NAME model_selftest_tiny
+  COMMAND sh -c "rm -rf '${golden_dir}/tiny-selftest' && cp -r '${golden_dir}/tiny' '${golden_dir}/tiny-selftest' && '${PAMOR_PYTHON}' -m pamor_train.golden --model '${golden_dir}/tiny-selftest' --selftest"
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/training)
+set_tests_properties(model_selftest_tiny PROPERTIES FIXTURES_REQUIRED model_golden FIXTURES_SETUP model_selftest
+  ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
 if(TARGET pamor)
   add_executable(test_generate_cli test_generate_cli.cpp)
   target_link_libraries(test_generate_cli PRIVATE pamor::core GTest::gtest_main)
   target_compile_definitions(test_generate_cli PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_EXE="$<TARGET_FILE:pamor>")
   pamor_target_warnings(test_generate_cli)
   add_dependencies(test_generate_cli pamor)
-  gtest_discover_tests(test_generate_cli DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)
+  gtest_discover_tests(test_generate_cli DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_selftest)  # which itself requires model_golden
 endif()

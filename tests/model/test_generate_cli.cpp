@@ -7,6 +7,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -15,8 +16,10 @@
 #include <vector>
 
 #include "pamor/affect/va_labeller.hpp"
+#include "pamor/io/safetensors.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/motion/motion_csv.hpp"
+#include "pamor/util/sha256.hpp"
 
 namespace {
 
@@ -27,8 +30,8 @@ struct Result {
   std::string output;
 };
 
-Result run(const std::string& args) {
-  const std::string cmd = std::string(PAMOR_EXE) + " generate " + args + " 2>&1";
+Result run(const std::string& args, const char* command = "generate") {
+  const std::string cmd = std::string(PAMOR_EXE) + " " + command + " " + args + " 2>&1";
   FILE* p = popen(cmd.c_str(), "r");
   std::string out;
   char buf[4096];
@@ -160,6 +163,46 @@ TEST(GenerateCli, BadInputFailsCleanly) {
     EXPECT_FALSE(exists(out)) << c.args;
     EXPECT_FALSE(exists(out + ".partial")) << c.args;
   }
+}
+
+TEST(InfoCli, DescribesChecksAndSelfTests) {
+  const std::string model = std::string(PAMOR_GOLDEN_DIR) + "/tiny-selftest";
+  Result r = run("--model " + model, "info");
+  ASSERT_EQ(r.status, 0) << r.output;
+  for (const char* s : {"preset     tiny", "mvae.safetensors", "prior arousal", "selftest.safetensors"})
+    EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
+  r = run("--model " + model + " --selftest", "info");
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("self-test  PASSED"), std::string::npos) << r.output;
+  r = run("--model " + model + " --va-stats", "info");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const auto stats = pamor::affect::parse_va_stats(r.output, "info --va-stats");
+  EXPECT_EQ(stats.q_v, pamor::model::ModelFolder::open(model).va_stats.q_v);
+  EXPECT_EQ(run("--model " + kModel + " --selftest", "info").status, 1);  // the plain fixture stores none
+
+  // A self-test whose expectations were altered (digest updated, so only the numbers are wrong)
+  // fails with exit 3; a self-test file altered behind the manifest's back fails to load (1).
+  TempDir dir;
+  ASSERT_EQ(std::system(("cp -r " + model + " " + dir.file("m")).c_str()), 0);
+  const std::string st = dir.file("m/selftest.safetensors");
+  std::string bytes = slurp(st);
+  {  // the top exponent bits of the first expected frame value
+    std::uint64_t header = 0;
+    for (int i = 7; i >= 0; --i) header = (header << 8) | std::uint8_t(bytes[std::size_t(i)]);
+    const std::size_t at = 8 + std::size_t(header) + pamor::io::SafeTensors::load(st).info("rollout.frames").begin;
+    bytes[at + 7] = char(bytes[at + 7] ^ 0x30);
+  }
+  std::ofstream(st, std::ios::binary) << bytes;
+  r = run("--model " + dir.file("m") + " --selftest", "info");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("SHA-256 does not match"), std::string::npos) << r.output;
+  std::string manifest = slurp(dir.file("m/manifest.json"));
+  const std::string old_digest = pamor::Sha256::of_file(model + "/selftest.safetensors");
+  manifest.replace(manifest.find(old_digest), old_digest.size(), pamor::Sha256::of_file(st));
+  std::ofstream(dir.file("m/manifest.json")) << manifest;
+  r = run("--model " + dir.file("m") + " --selftest", "info");
+  EXPECT_EQ(r.status, 3) << r.output;
+  EXPECT_NE(r.output.find("self-test  FAILED"), std::string::npos) << r.output;
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 
 #include "args.hpp"
 #include "commands.hpp"
+#include "model_preset.hpp"
 #include "pamor/affect/va_labeller.hpp"
 #include "pamor/generator.hpp"
 #include "pamor/io/json.hpp"
@@ -93,15 +94,6 @@ RobotPose<float> standing_pose() {
   RobotPose<float> p;
   p.root_pos = Vec3<float>(0.0f, 0.0f, 0.793f);
   return p;
-}
-
-/// The manifest's preset, read before the weights so the right compiled sizes load them.
-std::string read_preset(const std::string& dir) {
-  const std::string path = dir + "/manifest.json";
-  const json::Value m = json::parse(read_text(path), path);
-  const json::Value* p = m.is_object() ? m.find("preset") : nullptr;
-  if (!p || !p->is_string()) throw Error(path + ": no \"preset\"");
-  return p->as_string();
 }
 
 template <class Preset> int generate(const Args& args) {
@@ -189,11 +181,7 @@ int cmd_generate(int argc, char** argv) {
                   {});
   args.str("--out");  // usage errors before the model is read
   args.str("--prompt");
-  const std::string preset = read_preset(args.str("--model"));
-  if (preset == "small") return generate<model::SmallPreset>(args);
-  if (preset == "paper") return generate<model::PaperPreset>(args);
-  if (preset == "tiny") return generate<model::TinyPreset>(args);
-  throw Error(args.str("--model") + "/manifest.json: unknown preset '" + preset + "' (small, paper or tiny)");
+  return with_model_preset(args.str("--model"), [&](auto preset) { return generate<decltype(preset)>(args); });
 }
 
 }  // namespace pamor::cli

@@ -10,6 +10,7 @@ int cmd_label(int argc, char** argv);
 int cmd_stats(int argc, char** argv);
 int cmd_resample(int argc, char** argv);
 int cmd_generate(int argc, char** argv);
+int cmd_info(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_quantize(int argc, char** argv);
 

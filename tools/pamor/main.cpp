@@ -66,6 +66,12 @@ const Command kCommands[] = {
      "  --tokenizer FILE     CLIP merges (default: the model folder's clip_bpe_merges.txt)\n"
      "  Prints, per primitive, the commanded valence/arousal and those the labeller measures on the motion\n"
      "  generated (with the model's own statistics), then the time per primitive.\n"},
+    {"info", pamor::cli::cmd_info, "pamor info --model DIR [--va-stats] [--selftest]",
+     "what a model folder holds (checked against its manifest), its V-A statistics, its self-test",
+     "  --model DIR   a model folder; every file is re-hashed against the manifest first\n"
+     "  --va-stats    print only the labeller statistics the model was trained with, as 'pamor stats' writes them\n"
+     "  --selftest    re-run the stored self-test vectors (prompt embeddings and a 3-primitive rollout with\n"
+     "                injected noise, computed by PyTorch); exit 3 if this build does not reproduce them to 1e-4\n"},
     {"bench", pamor::cli::cmd_bench,
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
      "time whole primitives on random weights against the read-bandwidth floor measured in the same run",

@@ -173,6 +173,34 @@ def golden_metadata(bundle, seed: int) -> Dict[str, str]:
     }
 
 
+SELFTEST_FILE = "selftest.safetensors"
+SELFTEST_KEYS = ("text.ids", "text.embedding", "rollout.")
+
+
+def add_selftest(model_dir: str, seed: int = 1234) -> str:
+    """Stores self-test vectors in a model folder (DESIGN 2.8): the prompts' embeddings and a
+    3-primitive rollout with injected noise, computed in float64 from the folder's float32 weights,
+    and lists the file (with its digest) in the manifest. `pamor info --selftest` re-runs them."""
+    import hashlib
+    import os
+    bundle = load_model(model_dir)
+    tensors = {k: v for k, v in make_golden(bundle, seed).items() if k.startswith(SELFTEST_KEYS)}
+    path = os.path.join(model_dir, SELFTEST_FILE)
+    safetensors_io.save(path, tensors, {**golden_metadata(bundle, seed), "format": "pamor-selftest"})
+    manifest_path = os.path.join(model_dir, "manifest.json")
+    with open(manifest_path) as f:
+        manifest = json.load(f)
+    manifest["selftest"] = SELFTEST_FILE
+    with open(path, "rb") as f:
+        manifest["sha256"][SELFTEST_FILE] = hashlib.sha256(f.read()).hexdigest()
+    tmp = manifest_path + ".partial"
+    with open(tmp, "w") as f:
+        json.dump(manifest, f, indent=2)
+        f.write("\n")
+    os.replace(tmp, manifest_path)
+    return path
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", help="model folder to read")
@@ -180,8 +208,17 @@ def main(argv=None) -> int:
     ap.add_argument("--random-seed", type=int, default=7)
     ap.add_argument("--model-out", help="with --preset: also export the random model here")
     ap.add_argument("--seed", type=int, default=1234, help="seed of inputs and injected noise")
-    ap.add_argument("--out", required=True)
+    ap.add_argument("--out", help="golden file to write")
+    ap.add_argument("--selftest", action="store_true", help="with --model: store self-test vectors in the folder instead")
     args = ap.parse_args(argv)
+    if args.selftest:
+        if not args.model:
+            ap.error("--selftest needs --model DIR")
+        torch.set_num_threads(1)
+        print(f"wrote {add_selftest(args.model, args.seed)}")
+        return 0
+    if not args.out:
+        ap.error("--out is required")
     torch.set_num_threads(1)
     t0 = time.perf_counter()
     if args.model:
