@@ -45,6 +45,18 @@ class Progress:
               end=end, file=sys.stderr, flush=True)
 
 
+def rng_state() -> dict:
+    """The global generators (dropout, the VAE's sampling draw from them): saved with a checkpoint so
+    a resumed run continues exactly as an uninterrupted one."""
+    return {"torch": torch.get_rng_state(), "cuda": torch.cuda.get_rng_state_all() if torch.cuda.is_available() else None}
+
+
+def set_rng_state(state: dict) -> None:
+    torch.set_rng_state(state["torch"])
+    if state.get("cuda") is not None and torch.cuda.is_available():
+        torch.cuda.set_rng_state_all(state["cuda"])
+
+
 def save_checkpoint(path: str, state: dict) -> None:
     tmp = path + ".partial"
     torch.save(state, tmp)

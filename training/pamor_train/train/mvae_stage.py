@@ -11,7 +11,8 @@ from . import common, data as data_mod
 from .losses import motion_terms
 
 
-def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 25) -> MotionVAE:
+def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 25, stop_at=None) -> MotionVAE:
+    """stop_at: leave the loop after that step (as an interrupted run would; the checkpoint holds it)."""
     dev = common.setup(tcfg["seed"], threads)
     os.makedirs(out_dir, exist_ok=True)
     train_w = data_mod.load_windows(corpus, "train")
@@ -30,6 +31,7 @@ def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 
         opt.load_state_dict(ck["opt"])
         step, log = ck["step"], common.LossLog(ck["log"])
         gen.set_state(ck["gen"])
+        common.set_rng_state(ck["rng"])
         print(f"[mvae] resumed at step {step}", flush=True)
     w = tcfg["weights"]
     bar = common.Progress(steps, "mvae", start=step)
@@ -59,8 +61,10 @@ def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 
             log.add(step, **info)
         if step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
             common.save_checkpoint(ck_path, {"model": model.state_dict(), "opt": opt.state_dict(), "step": step,
-                                             "log": log.rows, "gen": gen.get_state()})
+                                             "log": log.rows, "gen": gen.get_state(), "rng": common.rng_state()})
             log.write(out_dir, "mvae")
+        if stop_at is not None and step >= stop_at:
+            return model
     model.eval()
     model.latent_scale.fill_(latent_scale(model, train_w, dev))
     print(f"[mvae] done: {steps} steps, latent scale {model.latent_scale.item():.4g}, "

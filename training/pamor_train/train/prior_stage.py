@@ -43,6 +43,7 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
         opt.load_state_dict(ck["opt"])
         step, log = ck["step"], common.LossLog(ck["log"])
         gen.set_state(ck["gen"])
+        common.set_rng_state(ck["rng"])
         print(f"[prior {condition}] resumed at step {step}", flush=True)
     w = tcfg["weights"]
     bar = common.Progress(steps, f"prior {condition}", start=step)
@@ -78,7 +79,7 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
             log.add(step, **info)
         if step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
             common.save_checkpoint(ck_path, {"model": prior.state_dict(), "opt": opt.state_dict(), "step": step,
-                                             "log": log.rows, "gen": gen.get_state()})
+                                             "log": log.rows, "gen": gen.get_state(), "rng": common.rng_state()})
             log.write(out_dir, f"prior_{condition}")
     prior.eval()
     print(f"[prior {condition}] done: {steps} steps, {(time.time() - t_start) / 60:.1f} min this run", flush=True)

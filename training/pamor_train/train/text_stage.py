@@ -56,6 +56,7 @@ def train(cfg, tcfg: dict, mvae, windows, out_dir: str, threads=None, log_every=
         opt.load_state_dict(ck["opt"])
         step, log = ck["step"], common.LossLog(ck["log"])
         gen.set_state(ck["gen"])
+        common.set_rng_state(ck["rng"])
         print(f"[text] resumed at step {step}", flush=True)
     bar = common.Progress(steps, "text", start=step)
     enc.train()
@@ -86,7 +87,7 @@ def train(cfg, tcfg: dict, mvae, windows, out_dir: str, threads=None, log_every=
             log.add(step, **info)
         if step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
             common.save_checkpoint(ck_path, {"model": enc.state_dict(), "head": head.state_dict(), "log_scale": log_scale.item(),
-                                             "opt": opt.state_dict(), "step": step, "log": log.rows, "gen": gen.get_state()})
+                                             "opt": opt.state_dict(), "step": step, "log": log.rows, "gen": gen.get_state(), "rng": common.rng_state()})
             log.write(out_dir, "text_encoder")
     enc.eval()
     print(f"[text] done: {steps} steps, {(time.time() - t_start) / 60:.1f} min this run", flush=True)
