@@ -15,6 +15,14 @@ foreach(preset tiny small)
     ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
 endforeach()
 
+# The tiny preset with a compact text vocabulary (token_map), as the shipped small model has.
+add_test(NAME model_golden_tiny_compact
+  COMMAND ${PAMOR_PYTHON} -m pamor_train.golden --preset tiny --random-seed 6 --compact-text
+    --model-out ${golden_dir}/tiny-compact --out ${golden_dir}/tiny-compact-golden.safetensors
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/training)
+set_tests_properties(model_golden_tiny_compact PROPERTIES FIXTURES_SETUP model_golden
+  ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
+
 # The paper preset, for one composed denoising step (three 17.8 M-parameter priors).
 add_test(NAME model_golden_paper_step
   COMMAND ${PAMOR_PYTHON} -m pamor_train.golden_step --preset paper --out-dir ${golden_dir}/paper-step

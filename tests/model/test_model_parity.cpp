@@ -4,6 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 #include <vector>
@@ -170,6 +173,45 @@ TYPED_TEST(ModelParity, TextEncoder) {
   bad[3] = 49408;
   EXPECT_FALSE(enc->encode(bad, 4, out, *scratch));
   EXPECT_FALSE(enc->encode(row, T::kContext, out, *scratch));
+}
+
+// A compact vocabulary (token_map into a few-row table): the reference's embeddings, unknown
+// words included (the third prompt's), and a map pointing past the table is refused at load.
+TEST(TextEncoderCompact, MatchesTheReferenceAndChecksTheMap) {
+  using T = model::TinyPreset::Text;
+  const Golden g("tiny-compact");
+  const std::string path = g.dir + "/text_encoder.safetensors";
+  const io::SafeTensors f = io::SafeTensors::load(path);
+  const std::size_t rows = f.tensor<float>("token_embedding.weight").shape[0];
+  EXPECT_LT(rows, 64u);  // the two prompts' tokens, start/end/padding and the unknown row
+  auto enc = std::make_unique<model::TextEncoder<T>>(f);
+  auto scratch = std::make_unique<model::TextEncoder<T>::Scratch>();
+  const std::int64_t* ids = g.file.tensor<std::int64_t>("text.ids").data;
+  for (std::size_t p = 0; p < 3; ++p) {
+    std::int32_t row[T::kContext];
+    std::size_t eot = 0;
+    for (std::size_t t = 0; t < T::kContext; ++t) {
+      row[t] = std::int32_t(ids[p * T::kContext + t]);
+      if (row[t] == 49407 && eot == 0) eot = t;
+    }
+    float out[model::kTextEmbedDim];
+    ASSERT_TRUE(enc->encode(row, eot, out, *scratch));
+    EXPECT_LT(relative_error(out, g("text.embedding") + p * model::kTextEmbedDim, model::kTextEmbedDim), kTolerance) << p;
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::uint64_t header = 0;
+  for (int i = 7; i >= 0; --i) header = (header << 8) | std::uint8_t(bytes[std::size_t(i)]);
+  const std::size_t at = 8 + std::size_t(header) + f.info("token_map").begin + 4 * 320;  // token_map[320]
+  const std::int32_t past = std::int32_t(rows);
+  std::memcpy(&bytes[at], &past, 4);
+  const io::SafeTensors bad = io::SafeTensors::from_bytes(bytes.data(), bytes.size(), "bad.safetensors");
+  try {
+    model::TextEncoder<T> e(bad);
+    ADD_FAILURE() << "a token_map value past the table was accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("token_map[320] = " + std::to_string(rows)), std::string::npos) << e.what();
+  }
 }
 
 TYPED_TEST(ModelParity, ScheduleFromAlphasCumprod) {

@@ -66,6 +66,10 @@ class TextEncoderConfig:
     context: int = 77
     vocab: int = CLIP_VOCAB
     embed_dim: int = TEXT_EMBED_DIM
+    # 0: one embedding row per vocabulary id (CLIP). N > 0: a compact table of N rows and a
+    # `token_map` [vocab] (int32) sending each id to its row; ids the model never learned share
+    # row 0 (see text_encoder.compact_vocabulary). Keeps the shipped small model small.
+    embedding_rows: int = 0
 
 
 @dataclass

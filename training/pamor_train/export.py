@@ -61,7 +61,9 @@ def _metadata(component: str, cfg) -> Dict[str, str]:
 
 
 def _state(module: torch.nn.Module) -> Dict[str, np.ndarray]:
-    return {k: v.detach().cpu().to(torch.float32).numpy() for k, v in module.state_dict().items()}
+    # Floating tensors as float32; integer ones (a text encoder's token_map) as int32.
+    return {k: v.detach().cpu().to(torch.float32 if v.is_floating_point() else torch.int32).numpy()
+            for k, v in module.state_dict().items()}
 
 
 def _sha256(path: str) -> str:
@@ -150,7 +152,8 @@ def _fill(module: torch.nn.Module, tensors: Dict[str, np.ndarray], path: str) ->
     for name, ref in expected.items():
         if tuple(tensors[name].shape) != tuple(ref.shape):
             raise ValueError(f"{path}: tensor '{name}' has shape {list(tensors[name].shape)}, expected {list(ref.shape)}")
-    module.load_state_dict({k: torch.from_numpy(np.array(v, dtype=np.float32)) for k, v in tensors.items()})
+    module.load_state_dict({k: torch.from_numpy(np.array(v, dtype=np.float32 if expected[k].is_floating_point() else np.int32))
+                            for k, v in tensors.items()})
 
 
 def load_model(model_dir: str, device: str = "cpu", dtype: torch.dtype = torch.float32) -> ModelBundle:

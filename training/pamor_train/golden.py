@@ -207,6 +207,9 @@ def main(argv=None) -> int:
     ap.add_argument("--preset", choices=["small", "paper", "tiny"], help="or: build a random model")
     ap.add_argument("--random-seed", type=int, default=7)
     ap.add_argument("--model-out", help="with --preset: also export the random model here")
+    ap.add_argument("--compact-text", action="store_true",
+                    help="with --preset: give the text encoder a compact vocabulary of the first two prompts' tokens "
+                         "(the third prompt then has unknown words)")
     ap.add_argument("--seed", type=int, default=1234, help="seed of inputs and injected noise")
     ap.add_argument("--out", help="golden file to write")
     ap.add_argument("--selftest", action="store_true", help="with --model: store self-test vectors in the folder instead")
@@ -225,6 +228,11 @@ def main(argv=None) -> int:
         bundle = load_model(args.model)
     elif args.preset:
         bundle = random_model(args.preset, args.random_seed)
+        if args.compact_text:
+            from .text_encoder import compact_vocabulary
+            tok = default_tokenizer()
+            bundle["text_encoder"] = compact_vocabulary(bundle["text_encoder"], [i for p in PROMPTS[:2] for i in tok.encode(p)])
+            bundle["config"].text_encoder = bundle["text_encoder"].cfg
         if args.model_out:
             export_model(bundle, args.model_out, source=f"random-init seed {args.random_seed}")
             bundle = load_model(args.model_out)  # golden from the exported float32 values

@@ -48,7 +48,9 @@ class TextEncoder(nn.Module):
     def __init__(self, cfg: TextEncoderConfig):
         super().__init__()
         self.cfg = cfg
-        self.token_embedding = nn.Embedding(cfg.vocab, cfg.width)
+        self.token_embedding = nn.Embedding(cfg.embedding_rows or cfg.vocab, cfg.width)
+        if cfg.embedding_rows:
+            self.register_buffer("token_map", torch.zeros(cfg.vocab, dtype=torch.int32))
         self.positional_embedding = nn.Parameter(torch.randn(cfg.context, cfg.width) * 0.01)
         self.transformer = TextTransformer(cfg)
         self.ln_final = nn.LayerNorm(cfg.width, eps=1e-5)
@@ -63,7 +65,8 @@ class TextEncoder(nn.Module):
         if ids.dim() != 2 or ids.shape[1] > self.cfg.context:
             raise ValueError(f"token ids must be [B, <= {self.cfg.context}], got {list(ids.shape)}")
         n = ids.shape[1]
-        x = self.token_embedding(ids) + self.positional_embedding[:n]
+        rows = self.token_map[ids].long() if self.cfg.embedding_rows else ids
+        x = self.token_embedding(rows) + self.positional_embedding[:n]
         if trace is not None:
             trace["tokens"] = x.detach()
         mask = self.causal_mask(n, x.device, x.dtype)
@@ -77,3 +80,25 @@ class TextEncoder(nn.Module):
             trace["ln_final"] = x.detach()
             trace["projected"] = features.detach()
         return features / features.norm(dim=-1, keepdim=True)
+
+
+@torch.no_grad()
+def compact_vocabulary(encoder: TextEncoder, keep_ids) -> TextEncoder:
+    """The same encoder with an embedding table holding only `keep_ids` (plus start, end and
+    padding). Every other id maps to row 0, the mean of the kept rows: a trained-on-few-prompts
+    encoder has learned nothing for them anyway, and the table shrinks from 49,408 rows to a few
+    hundred. Embeddings of texts made of kept ids are unchanged."""
+    import dataclasses
+
+    cfg = encoder.cfg
+    old_rows = encoder.token_map.long() if cfg.embedding_rows else torch.arange(cfg.vocab)
+    keep = sorted(set(int(i) for i in keep_ids) | {0, cfg.vocab - 2, cfg.vocab - 1})
+    table = encoder.token_embedding.weight[old_rows[torch.tensor(keep)]]
+    new_cfg = dataclasses.replace(cfg, embedding_rows=len(keep) + 1)
+    out = TextEncoder(new_cfg).to(table.dtype)
+    state = {k: v for k, v in encoder.state_dict().items() if k not in ("token_embedding.weight", "token_map")}
+    out.load_state_dict(state, strict=False)
+    out.token_embedding.weight.copy_(torch.cat([table.mean(0, keepdim=True), table]))
+    out.token_map.zero_()
+    out.token_map[torch.tensor(keep)] = torch.arange(1, len(keep) + 1, dtype=torch.int32)
+    return out

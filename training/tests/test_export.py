@@ -70,7 +70,7 @@ class ExportTest(unittest.TestCase):
             self.assertEqual(t["cond_in.weight"].shape, (64, 512 if cond == "text" else 1))
         _, meta = st.load(os.path.join(self.dir, "text_encoder.safetensors"))
         self.assertEqual(json.loads(meta["config"]), {"width": 64, "heads": 4, "layers": 2, "context": 77,
-                                                      "vocab": 49408, "embed_dim": 512})
+                                                      "vocab": 49408, "embed_dim": 512, "embedding_rows": 0})
 
     def test_round_trip(self):
         loaded = load_model(self.dir)

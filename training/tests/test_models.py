@@ -147,6 +147,23 @@ class ModelsTest(unittest.TestCase):
             y2 = te(torch.from_numpy(ids2)[None])[0].numpy()
         self.assertTrue(np.allclose(y, y2, atol=1e-12))
 
+    def test_compact_vocabulary_keeps_known_texts_and_shares_one_row_for_the_rest(self):
+        from pamor_train.text_encoder import TextEncoder, compact_vocabulary
+        from pamor_train.tokenizer import default_tokenizer
+        torch.manual_seed(0)
+        enc = TextEncoder(C.preset("tiny").text_encoder).eval()
+        tok = default_tokenizer()
+        known, unknown = "wave right hand", "wave left foot"
+        small = compact_vocabulary(enc, tok.encode(known)).eval()
+        self.assertEqual(small.token_embedding.weight.shape[0], len(set(tok.encode(known))) + 3 + 1)
+        ids = torch.as_tensor(tok.tokenize([known, unknown], 77), dtype=torch.long)
+        with torch.no_grad():
+            full, compact = enc(ids), small(ids)
+        torch.testing.assert_close(compact[0], full[0], rtol=1e-6, atol=1e-6)
+        self.assertFalse(torch.allclose(compact[1], full[1], atol=1e-3))  # "left", "foot" share row 0 now
+        rows = small.token_map[ids[1]]
+        self.assertTrue(all(int(r) == 0 for i, r in zip(ids[1].tolist(), rows) if i not in set(tok.encode(known)) | {0, 49406, 49407}))
+
     def test_randomize_gives_every_parameter_its_own_values(self):
         for module in (MotionVAE(CFG.mvae), LatentPrior(CFG.prior_config("arousal")), TextEncoder(CFG.text_encoder)):
             randomize_(module, 5)

@@ -1,5 +1,5 @@
 // CLIP's text transformer (DESIGN 2.6): token ids -> unit 512-d embedding.
-//   x = token_embedding[ids] + positional_embedding
+//   x = token_embedding[ids] + positional_embedding   (or token_embedding[token_map[ids]])
 //   x = CLIP residual blocks (pre-norm, causal mask, QuickGELU)
 //   e = ln_final(x[eot]) @ text_projection, then L2-normalised
 // Runs when a prompt changes, not per denoising step; it still allocates nothing after loading.
@@ -36,10 +36,10 @@ template <class Text> class TextEncoder {
   TextEncoder() = default;
   /// `pool` (optional, must outlive the encoder) lends its threads to the big Linears.
   explicit TextEncoder(const io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
-      : token_embedding_(f.tensor<float>("token_embedding.weight", {kVocabSize, kWidth})),
-        positions_(f.tensor<float>("positional_embedding", {kContext, kWidth})),
+      : positions_(f.tensor<float>("positional_embedding", {kContext, kWidth})),
         ln_final_(nn::layer_norm_weights<kWidth>(f, "ln_final"), "ln_final"),
         projection_t_(kTextEmbedDim * kWidth) {
+    load_token_table(f);
     for (std::size_t i = 0; i < Text::kLayers; ++i) {
       const std::string p = "transformer.resblocks." + std::to_string(i);
       blocks_[i] = Block(nn::clip_block_weights<kWidth, Text::kFF>(f, p), p, pool);
@@ -64,7 +64,8 @@ template <class Text> class TextEncoder {
     for (std::size_t t = 0; t < kContext; ++t)
       if (ids[t] < 0 || std::size_t(ids[t]) >= kVocabSize) return false;
     for (std::size_t t = 0; t < kContext; ++t) {
-      const float* e = token_embedding_ + std::size_t(ids[t]) * kWidth;
+      const std::size_t row = token_map_ ? std::size_t(token_map_[ids[t]]) : std::size_t(ids[t]);
+      const float* e = token_embedding_ + row * kWidth;
       const float* p = positions_ + t * kWidth;
       float* x = s.tokens.row(t);
       for (std::size_t c = 0; c < kWidth; ++c) x[c] = e[c] + p[c];
@@ -85,6 +86,26 @@ template <class Text> class TextEncoder {
   }
 
  private:
+  /// One row per vocabulary id (CLIP), or a compact table with a `token_map` [vocab] (int32)
+  /// sending each id to its row (the shipped small encoder: ids it never learned share row 0).
+  void load_token_table(const io::SafeTensors& f) {
+    if (!f.contains("token_map")) {
+      token_embedding_ = f.tensor<float>("token_embedding.weight", {kVocabSize, kWidth});
+      return;
+    }
+    token_map_ = f.tensor<std::int32_t>("token_map", {kVocabSize});
+    const auto table = f.tensor<float>("token_embedding.weight");
+    if (table.shape.size() != 2 || table.shape[1] != kWidth || table.shape[0] == 0 || table.shape[0] > kVocabSize)
+      throw Error(f.source() + ": token_embedding.weight must be [rows <= " + std::to_string(kVocabSize) + ", " +
+                  std::to_string(kWidth) + "] with a token_map, got " + io::shape_string(table.shape));
+    for (std::size_t i = 0; i < kVocabSize; ++i)
+      if (token_map_[i] < 0 || std::size_t(token_map_[i]) >= table.shape[0])
+        throw Error(f.source() + ": token_map[" + std::to_string(i) + "] = " + std::to_string(token_map_[i]) +
+                    " is outside the " + std::to_string(table.shape[0]) + "-row embedding table");
+    token_embedding_ = table.data;
+  }
+
+  const std::int32_t* token_map_ = nullptr;
   const float* token_embedding_ = nullptr;
   const float* positions_ = nullptr;
   nn::LayerNorm<kWidth> ln_final_;

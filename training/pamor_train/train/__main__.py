@@ -15,6 +15,7 @@ from .. import config as C
 from ..corpus import store
 from ..export import export_model
 from ..mvae import MotionVAE
+from ..text_encoder import compact_vocabulary
 from . import data as data_mod
 from . import mvae_stage, prior_stage, text_stage
 
@@ -58,6 +59,10 @@ def main(argv=None) -> int:
 
     t = time.time()
     enc = text_stage.train(cfg, tc["text"], mvae, windows, a.out, a.threads)
+    # Only the corpus prompts' tokens were learned: ship those rows (the rest share one row).
+    tok = text_stage.ClipTokenizer()
+    enc = compact_vocabulary(enc.cpu(), [i for ps in windows.prompts for p in ps for i in tok.encode(p)]).eval()
+    cfg.text_encoder = enc.cfg
     table = text_stage.embed_prompts(enc, text_stage.ClipTokenizer(), windows.prompts, next(enc.parameters()).device).cpu()
     timings["text"] = time.time() - t
 
