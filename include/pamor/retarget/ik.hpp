@@ -1,0 +1,209 @@
+// Whole-body inverse kinematics of the G1 on the project's FK: Levenberg-Marquardt over the
+// floating root (position, orientation) and the 29 joints, with box constraints from the URDF
+// joint limits (each step is projected back into the limits), a temporal term that pulls towards
+// the previous frame's solution and a weak one towards q = 0 (it settles the redundant joints,
+// e.g. the forearm roll). Residuals: the 14 keypoint positions, the orientations of pelvis, torso
+// and both feet (rotation vector of R * R_target^T) and the hand directions (wrist_yaw_link +x).
+// The Jacobian is analytic: every joint is revolute, so the column of joint j for a point p on a
+// descendant link is a_j x (p - o_j) (a_j its world axis, o_j its origin) and for an orientation a_j.
+// A solve allocates nothing: all matrices are fixed-size.
+#pragma once
+
+#include <array>
+#include <cmath>
+
+#include <Eigen/Cholesky>
+
+#include "pamor/kinematics/forward_kinematics.hpp"
+#include "pamor/retarget/human_targets.hpp"
+
+namespace pamor::retarget {
+
+/// Residual weights (position residuals in m, orientation in rad: 1 rad weighs like `w` metres).
+struct IkWeights {
+  std::array<double, kNumKeypoints> point{2.0, 1.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0, 1.5, 1.5};
+  double pelvis_rot = 0.3, torso_rot = 0.3, foot_rot = 0.15;
+  double hand_dir = 0.0;  ///< off: Bandai's Hand bones (End Site) point ~90 deg off the forearm when standing
+  double locked_ankle = 4.0;  ///< ankle weight while its foot is locked to the ground
+  double temporal = 0.05;     ///< per rad (joints, root orientation) and per m (root position)
+  double rest = 0.01;         ///< per rad, towards q = 0
+};
+
+class G1Ik {
+ public:
+  static constexpr int kDof = 6 + int(g1::kNumJoints);  // root translation, root rotation, joints
+  static constexpr int kRows = 3 * int(kNumKeypoints) + 3 * 4 + 3 * 2;
+  using Jac = Eigen::Matrix<double, kRows, kDof>;
+  using Res = Eigen::Matrix<double, kRows, 1>;
+  using Vec = Eigen::Matrix<double, kDof, 1>;
+  using Hess = Eigen::Matrix<double, kDof, kDof>;
+
+  static constexpr std::size_t kTorso = 14, kFootL = 5, kFootR = 11, kHandL = 21, kHandR = 28;
+
+  explicit G1Ik(IkWeights w = {}) : w_(w) {
+    for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
+      lower_[j] = g1::kJoints[j].lower;
+      upper_[j] = g1::kJoints[j].upper;
+      axis_local_[j] = Vec3<double>(g1::kJoints[j].axis[0], g1::kJoints[j].axis[1], g1::kJoints[j].axis[2]).normalized();
+    }
+    // ancestor_[l][j]: joint j moves link l (inclusive).
+    for (std::size_t l = 0; l < g1::kNumJoints; ++l) {
+      ancestor_[l].fill(false);
+      for (int j = int(l); j >= 0; j = g1::kJoints[std::size_t(j)].parent) ancestor_[l][std::size_t(j)] = true;
+    }
+  }
+
+  const IkWeights& weights() const { return w_; }
+  double lower(std::size_t j) const { return lower_[j]; }
+  double upper(std::size_t j) const { return upper_[j]; }
+
+  /// Solves for `pose` in place (its value is the starting point). `prev` is the temporal anchor
+  /// (nullptr: none); `locked[s]` raises the ankle weight of a foot pinned to the ground.
+  /// Returns the final cost.
+  double solve(RobotPose<double>& pose, const FrameTargets& t, const RobotPose<double>* prev,
+               const std::array<bool, 2>& locked, int max_iters) const {
+    clamp(pose);
+    double lambda = 1e-3;
+    double cost = evaluate(pose, t, prev, locked, nullptr, nullptr);
+    for (int it = 0; it < max_iters; ++it) {
+      Hess H;
+      Vec g;
+      evaluate(pose, t, prev, locked, &H, &g);
+      bool improved = false;
+      for (int tries = 0; tries < 6 && !improved; ++tries) {
+        Hess A = H;
+        A.diagonal().array() += lambda * (1.0 + H.diagonal().array());
+        const Vec step = -A.ldlt().solve(g);
+        RobotPose<double> trial = apply(pose, step);
+        const double c = evaluate(trial, t, prev, locked, nullptr, nullptr);
+        if (c < cost) {
+          const double gain = cost - c;
+          pose = trial;
+          cost = c;
+          improved = true;
+          lambda = std::max(lambda * 0.3, 1e-7);
+          if (gain < 1e-10 * (1.0 + cost) || step.norm() < 1e-7) return cost;
+        } else {
+          lambda *= 10.0;
+        }
+      }
+      if (!improved) break;
+    }
+    return cost;
+  }
+
+  void clamp(RobotPose<double>& p) const {
+    for (std::size_t j = 0; j < g1::kNumJoints; ++j) p.q[j] = std::min(std::max(p.q[j], lower_[j]), upper_[j]);
+  }
+
+ private:
+  RobotPose<double> apply(const RobotPose<double>& p, const Vec& step) const {
+    RobotPose<double> out = p;
+    out.root_pos += step.segment<3>(0);
+    const Vec3<double> w = step.segment<3>(3);
+    const double a = w.norm();
+    if (a > 1e-12) out.root_rot = (Quat<double>(Eigen::AngleAxis<double>(a, w / a)) * p.root_rot).normalized();
+    for (std::size_t j = 0; j < g1::kNumJoints; ++j) out.q[j] = p.q[j] + step(6 + int(j));
+    clamp(out);
+    return out;
+  }
+
+  static Vec3<double> rotation_error(const Mat3<double>& R, const Mat3<double>& target) {
+    const Eigen::AngleAxis<double> aa(R * target.transpose());
+    return aa.angle() * aa.axis();
+  }
+
+  /// Cost 0.5 |W r|^2 + regularisers; with H, g: also the Gauss-Newton normal equations.
+  double evaluate(const RobotPose<double>& pose, const FrameTargets& t, const RobotPose<double>* prev,
+                  const std::array<bool, 2>& locked, Hess* H, Vec* g) const {
+    LinkFrames<double> f;
+    fk_.links(pose, f);
+    const Keypoints<double> k = G1Kinematics<double>::keypoints(f);
+    Res r;
+    Jac J;
+    const bool jac = H != nullptr;
+    if (jac) J.setZero();
+    int row = 0;
+    std::array<Vec3<double>, g1::kNumJoints> axis;
+    if (jac)
+      for (std::size_t j = 0; j < g1::kNumJoints; ++j) axis[j] = f.links[j].R * axis_local_[j];
+
+    auto point_row = [&](const Vec3<double>& p, const Vec3<double>& target, int link, double w) {
+      r.segment<3>(row) = w * (p - target);
+      if (jac) {
+        J.block<3, 3>(row, 0) = w * Mat3<double>::Identity();
+        const Vec3<double> d = p - f.pelvis.p;
+        for (int c = 0; c < 3; ++c) J.block<3, 1>(row, 3 + c) = w * Vec3<double>::Unit(c).cross(d);
+        if (link >= 0)
+          for (std::size_t j = 0; j < g1::kNumJoints; ++j)
+            if (ancestor_[std::size_t(link)][j]) J.block<3, 1>(row, 6 + int(j)) = w * axis[j].cross(p - f.links[j].p);
+      }
+      row += 3;
+    };
+    auto rotation_row = [&](const Mat3<double>& R, const Mat3<double>& target, int link, double w) {
+      r.segment<3>(row) = w * rotation_error(R, target);
+      if (jac) {
+        J.block<3, 3>(row, 3) = w * Mat3<double>::Identity();
+        if (link >= 0)
+          for (std::size_t j = 0; j < g1::kNumJoints; ++j)
+            if (ancestor_[std::size_t(link)][j]) J.block<3, 1>(row, 6 + int(j)) = w * axis[j];
+      }
+      row += 3;
+    };
+    auto direction_row = [&](const Vec3<double>& d, const Vec3<double>& target, int link, double w) {
+      r.segment<3>(row) = w * (d - target);
+      if (jac) {
+        for (int c = 0; c < 3; ++c) J.block<3, 1>(row, 3 + c) = w * Vec3<double>::Unit(c).cross(d);
+        for (std::size_t j = 0; j < g1::kNumJoints; ++j)
+          if (ancestor_[std::size_t(link)][j]) J.block<3, 1>(row, 6 + int(j)) = w * axis[j].cross(d);
+      }
+      row += 3;
+    };
+
+    for (std::size_t i = 0; i < kNumKeypoints; ++i) {
+      double w = w_.point[i];
+      if ((i == kLeftAnkle && locked[0]) || (i == kRightAnkle && locked[1])) w = w_.locked_ankle;
+      point_row(k[i], t.points[i], G1Kinematics<double>::kKeypointJoint[i], w);
+    }
+    rotation_row(f.pelvis.R, t.pelvis, -1, w_.pelvis_rot);
+    rotation_row(f.links[kTorso].R, t.torso, int(kTorso), w_.torso_rot);
+    rotation_row(f.links[kFootL].R, t.foot[0], int(kFootL), w_.foot_rot);
+    rotation_row(f.links[kFootR].R, t.foot[1], int(kFootR), w_.foot_rot);
+    direction_row(f.links[kHandL].R.col(0), t.hand_dir[0], int(kHandL), w_.hand_dir);
+    direction_row(f.links[kHandR].R.col(0), t.hand_dir[1], int(kHandR), w_.hand_dir);
+
+    double cost = 0.5 * r.squaredNorm();
+    // Regularisers, diagonal in the parameters: temporal (towards prev) and rest (q towards 0).
+    Vec reg_w = Vec::Zero(), reg_r = Vec::Zero();
+    if (prev) {
+      reg_w.setConstant(w_.temporal);
+      reg_r.segment<3>(0) = pose.root_pos - prev->root_pos;
+      const Eigen::AngleAxis<double> aa(pose.root_rot * prev->root_rot.conjugate());
+      reg_r.segment<3>(3) = aa.angle() * aa.axis();
+      for (std::size_t j = 0; j < g1::kNumJoints; ++j) reg_r(6 + int(j)) = pose.q[j] - prev->q[j];
+    }
+    for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
+      const int c = 6 + int(j);
+      cost += 0.5 * (reg_w(c) * reg_w(c) * reg_r(c) * reg_r(c) + w_.rest * w_.rest * pose.q[j] * pose.q[j]);
+    }
+    for (int c = 0; c < 6; ++c) cost += 0.5 * reg_w(c) * reg_w(c) * reg_r(c) * reg_r(c);
+    if (jac) {
+      H->noalias() = J.transpose() * J;
+      g->noalias() = J.transpose() * r;
+      for (int c = 0; c < kDof; ++c) {
+        const double rest = c >= 6 ? w_.rest * w_.rest : 0.0;
+        (*H)(c, c) += reg_w(c) * reg_w(c) + rest;
+        (*g)(c) += reg_w(c) * reg_w(c) * reg_r(c) + (c >= 6 ? rest * pose.q[std::size_t(c - 6)] : 0.0);
+      }
+    }
+    return cost;
+  }
+
+  IkWeights w_;
+  G1Kinematics<double> fk_;
+  std::array<double, g1::kNumJoints> lower_{}, upper_{};
+  std::array<Vec3<double>, g1::kNumJoints> axis_local_;
+  std::array<std::array<bool, g1::kNumJoints>, g1::kNumJoints> ancestor_{};
+};
+
+}  // namespace pamor::retarget
