@@ -5,7 +5,8 @@ add_executable(pamor
   pamor/cmd_features.cpp
   pamor/cmd_label.cpp
   pamor/cmd_bench.cpp
-  pamor/cmd_quantize.cpp)
+  pamor/cmd_quantize.cpp
+  pamor/cmd_retarget.cpp)
 target_link_libraries(pamor PRIVATE pamor::core)
 pamor_target_warnings(pamor)
 target_compile_definitions(pamor PRIVATE PAMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -10,5 +10,6 @@ int cmd_label(int argc, char** argv);
 int cmd_stats(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_quantize(int argc, char** argv);
+int cmd_retarget(int argc, char** argv);
 
 }  // namespace pamor::cli

@@ -59,6 +59,21 @@ const Command kCommands[] = {
      "  --model DIR      a model folder (checked against its manifest first)\n"
      "  --precision P    bf16 (round to nearest even) or int8 (symmetric, one fp32 scale per output row)\n"
      "  --out DIR2       the new folder, with a manifest listing the new files' SHA-256\n"},
+    {"retarget", pamor::cli::cmd_retarget,
+     "pamor retarget --in X.bvh --out Y.csv [--fps-out F] [--report R.json] [--targets K.csv] | "
+     "pamor retarget --batch LIST.txt --out-dir DIR [--fps-out F] [--threads N]",
+     "human BVH (Bandai-Namco skeleton: 30 fps, Y-up, cm) -> G1 motion CSV, with a quality report",
+     "  --in X.bvh       the clip; --out Y.csv  the 36-column motion CSV at --fps-out (default 20)\n"
+     "  --report R.json  quality: frames, scale, keypoint error (m), foot slide in contact (m/s), ground\n"
+     "                   penetration and contact floating (m), joint-limit hits, jitter; pass + failed checks\n"
+     "  --targets K.csv  the scaled human keypoint targets at --fps-out, in the layout of 'pamor fk'\n"
+     "  --batch LIST     one BVH path per line (blank lines and '#' lines skipped); writes DIR/<stem>.csv,\n"
+     "                   DIR/<stem>.report.json and DIR/summary.json; bad files are reported and skipped\n"
+     "                   (exit 1 if any); progress on stderr. --threads N clips in parallel (default 1)\n"
+     "  checks (a clip passes when all hold): keypoint error mean <= 0.05 m, max <= 0.20 m; foot slide\n"
+     "  mean <= 0.05 m/s, max <= 0.40 m/s; penetration <= 0.005 m; contact floating <= 0.04 m; frames with\n"
+     "  a joint at a limit <= 50 %; jitter ratio (robot / target keypoint acceleration) <= 1.5.\n"
+     "  See docs/retargeting.md.\n"},
 };
 
 void print_overview() {

@@ -186,6 +186,15 @@ inline bool channel_from_name(std::string_view n, BvhChannel& c) {
   return false;
 }
 
+// One statement per coordinate: the order in which function arguments are evaluated is unspecified.
+inline Vec3<double> read_offset(BvhLexer& lex) {
+  Vec3<double> v;
+  v.x() = lex.number("OFFSET x");
+  v.y() = lex.number("OFFSET y");
+  v.z() = lex.number("OFFSET z");
+  return v;
+}
+
 }  // namespace detail
 
 /// Parses BVH text; `source` names it in errors (usually the path).
@@ -208,7 +217,7 @@ inline BvhClip parse_bvh(std::string_view text, const std::string& source) {
     j.parent = parent;
     lex.expect("{");
     lex.expect("OFFSET");
-    j.offset = Vec3<double>(lex.number("OFFSET x"), lex.number("OFFSET y"), lex.number("OFFSET z"));
+    j.offset = detail::read_offset(lex);
     lex.expect("CHANNELS");
     const std::size_t n = lex.count("channel count", 6);
     const std::size_t count_line = lex.token_line();
@@ -248,7 +257,7 @@ inline BvhClip parse_bvh(std::string_view text, const std::string& source) {
       if (parent.has_end_site) lex.fail(lex.token_line(), "second End Site in joint '" + parent.name + "'");
       lex.expect("{");
       lex.expect("OFFSET");
-      parent.end_site = Vec3<double>(lex.number("OFFSET x"), lex.number("OFFSET y"), lex.number("OFFSET z"));
+      parent.end_site = detail::read_offset(lex);
       parent.has_end_site = true;
       lex.expect("}");
     } else if (t == "ROOT") {

@@ -12,8 +12,6 @@
 #include <array>
 #include <cmath>
 
-#include <Eigen/Cholesky>
-
 #include "pamor/kinematics/forward_kinematics.hpp"
 #include "pamor/retarget/human_targets.hpp"
 
@@ -23,7 +21,7 @@ namespace pamor::retarget {
 struct IkWeights {
   std::array<double, kNumKeypoints> point{2.0, 1.0, 1.0, 1.0, 1.0, 1.0, 2.0, 2.0, 1.0, 1.0, 1.0, 1.0, 1.5, 1.5};
   double pelvis_rot = 0.3, torso_rot = 0.3, foot_rot = 0.15;
-  double hand_dir = 0.0;  ///< off: Bandai's Hand bones (End Site) point ~90 deg off the forearm when standing
+  double hand_dir = 0.05;  ///< per unit of direction error (~rad)
   double locked_ankle = 4.0;  ///< ankle weight while its foot is locked to the ground
   double temporal = 0.05;     ///< per rad (joints, root orientation) and per m (root position)
   double rest = 0.01;         ///< per rad, towards q = 0
@@ -73,7 +71,12 @@ class G1Ik {
       for (int tries = 0; tries < 6 && !improved; ++tries) {
         Hess A = H;
         A.diagonal().array() += lambda * (1.0 + H.diagonal().array());
-        const Vec step = -A.ldlt().solve(g);
+        Vec step;
+        if (!cholesky_solve(A, g, step)) {
+          lambda *= 10.0;
+          continue;
+        }
+        step = -step;
         RobotPose<double> trial = apply(pose, step);
         const double c = evaluate(trial, t, prev, locked, nullptr, nullptr);
         if (c < cost) {
@@ -106,6 +109,34 @@ class G1Ik {
     for (std::size_t j = 0; j < g1::kNumJoints; ++j) out.q[j] = p.q[j] + step(6 + int(j));
     clamp(out);
     return out;
+  }
+
+  /// Solves A x = b for a symmetric positive definite A by Cholesky, in plain loops (small and
+  /// fixed-size; Eigen's blocked kernels trip GCC 12's -Wmaybe-uninitialized with AVX-512).
+  static bool cholesky_solve(Hess& A, const Vec& b, Vec& x) {
+    for (int j = 0; j < kDof; ++j) {
+      double d = A(j, j);
+      for (int k = 0; k < j; ++k) d -= A(j, k) * A(j, k);
+      if (!(d > 1e-300)) return false;
+      const double l = std::sqrt(d);
+      A(j, j) = l;
+      for (int i = j + 1; i < kDof; ++i) {
+        double v = A(i, j);
+        for (int k = 0; k < j; ++k) v -= A(i, k) * A(j, k);
+        A(i, j) = v / l;
+      }
+    }
+    for (int i = 0; i < kDof; ++i) {  // L y = b
+      double v = b(i);
+      for (int k = 0; k < i; ++k) v -= A(i, k) * x(k);
+      x(i) = v / A(i, i);
+    }
+    for (int i = kDof - 1; i >= 0; --i) {  // L^T x = y
+      double v = x(i);
+      for (int k = i + 1; k < kDof; ++k) v -= A(k, i) * x(k);
+      x(i) = v / A(i, i);
+    }
+    return true;
   }
 
   static Vec3<double> rotation_error(const Mat3<double>& R, const Mat3<double>& target) {
@@ -188,8 +219,8 @@ class G1Ik {
     }
     for (int c = 0; c < 6; ++c) cost += 0.5 * reg_w(c) * reg_w(c) * reg_r(c) * reg_r(c);
     if (jac) {
-      H->noalias() = J.transpose() * J;
-      g->noalias() = J.transpose() * r;
+      H->noalias() = J.transpose().lazyProduct(J);  // coefficient-wise: no GEMM kernels for 60 x 35
+      g->noalias() = J.transpose().lazyProduct(r);
       for (int c = 0; c < kDof; ++c) {
         const double rest = c >= 6 ? w_.rest * w_.rest : 0.0;
         (*H)(c, c) += reg_w(c) * reg_w(c) + rest;

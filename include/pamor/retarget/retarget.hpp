@@ -5,11 +5,12 @@
 // G1: in contact when it is less than kContactHeight above its lowest point in the clip and moves
 // horizontally slower than kContactSpeed; gaps of up to 2 frames are filled and 1-frame contacts
 // dropped. During a contact the ankle target's horizontal position is pinned to its mean over the
-// contact (foot-lock) and weighted up, with a 3-frame blend on either side.
+// contact, its height to the foot's flat height and the foot levelled (foot-lock), and its weight
+// raised, with a 3-frame blend on either side.
 //
 // Ground: after the IK, each frame's root is moved vertically so that the lowest sole point of the
 // contacting feet sits on z = 0; between contacts that shift is interpolated, and it is raised
-// wherever a foot would otherwise go below the ground. The sole is the URDF's four collision
+// wherever a foot would otherwise go below the ground (again after resampling). The sole is the URDF's four collision
 // spheres of each *_ankle_roll_link (centres at x in {-0.05, 0.12}, y = +-0.025/0.03, z = -0.03,
 // radius 0.005), so a flat foot has its ankle-roll origin 0.035 m above the ground.
 #pragma once
@@ -37,6 +38,7 @@ struct RetargetOptions {
   IkWeights weights;
   int first_frame_iters = 100;
   int frame_iters = 12;
+  bool foot_lock = true;  ///< pin contacting feet (off only to measure what it does)
   QualityThresholds thresholds;
 };
 
@@ -85,30 +87,41 @@ inline std::vector<std::array<bool, 2>> detect_contacts(const std::vector<FrameT
   return c;
 }
 
-/// Pins the ankle targets' x, y during each contact to their mean over it, blended at the edges.
+/// Foot-lock: during each contact the ankle target's x, y are pinned to their mean over it, its z
+/// to the foot's flat height (its lowest ankle target in the clip) and the foot target rotation is
+/// levelled (yaw kept): a planted foot stands flat. Blended in and out over 3 frames either side.
 inline void foot_lock(std::vector<FrameTargets>& t, const std::vector<std::array<bool, 2>>& c) {
   constexpr int kBlend = 3;
   const std::size_t n = t.size();
   for (std::size_t s = 0; s < 2; ++s) {
     const std::size_t kp = kLeftAnkle + s;
-    std::vector<Eigen::Vector2d> shift(n, Eigen::Vector2d::Zero());
-    std::vector<double> shift_w(n, 0.0);
+    double flat_z = 1e300;
+    for (const FrameTargets& f : t) flat_z = std::min(flat_z, f.points[kp].z());
+    std::vector<Vec3<double>> shift(n, Vec3<double>::Zero());
+    std::vector<double> weight(n, 0.0);
     for (std::size_t i = 0; i < n;) {
       if (!c[i][s]) { ++i; continue; }
       std::size_t e = i;
       Eigen::Vector2d mean = Eigen::Vector2d::Zero();
       while (e < n && c[e][s]) mean += t[e].points[kp].head<2>(), ++e;
       mean /= double(e - i);
-      for (std::size_t k = i; k < e; ++k) shift[k] = mean - t[k].points[kp].head<2>(), shift_w[k] = 1.0;
+      const Vec3<double> pin(mean.x(), mean.y(), flat_z);
+      for (std::size_t k = i; k < e; ++k) shift[k] = pin - t[k].points[kp], weight[k] = 1.0;
       for (int b = 1; b <= kBlend; ++b) {
         const double w = 1.0 - double(b) / double(kBlend + 1);
-        if (i >= std::size_t(b) && shift_w[i - std::size_t(b)] < w) shift[i - std::size_t(b)] = shift[i], shift_w[i - std::size_t(b)] = w;
-        if (e - 1 + std::size_t(b) < n && shift_w[e - 1 + std::size_t(b)] < w)
-          shift[e - 1 + std::size_t(b)] = shift[e - 1], shift_w[e - 1 + std::size_t(b)] = w;
+        const std::size_t before = i - std::size_t(b), after = e - 1 + std::size_t(b);
+        if (i >= std::size_t(b) && weight[before] < w) shift[before] = pin - t[before].points[kp], weight[before] = w;
+        if (after < n && weight[after] < w) shift[after] = pin - t[after].points[kp], weight[after] = w;
       }
       i = e;
     }
-    for (std::size_t k = 0; k < n; ++k) t[k].points[kp].head<2>() += shift_w[k] * shift[k];
+    for (std::size_t k = 0; k < n; ++k) {
+      if (weight[k] <= 0.0) continue;
+      t[k].points[kp] += weight[k] * shift[k];
+      const Mat3<double>& R = t[k].foot[s];
+      const Quat<double> level(rot_z(std::atan2(R(1, 0), R(0, 0))));
+      t[k].foot[s] = Quat<double>(R).slerp(weight[k], level).toRotationMatrix();
+    }
   }
 }
 
@@ -161,7 +174,7 @@ inline RetargetResult retarget_clip(const mocap::BvhClip& clip, const std::strin
     for (std::size_t t = 0; t < n; ++t) k[t] = targets[t].points;
     return k;
   }();
-  detail::foot_lock(targets, contact);
+  if (opt.foot_lock) detail::foot_lock(targets, contact);
 
   // IK, warm-started frame to frame.
   const G1Ik ik(opt.weights);
@@ -181,14 +194,16 @@ inline RetargetResult retarget_clip(const mocap::BvhClip& clip, const std::strin
         for (std::size_t s = 0; s < 2; ++s) p.q[6 * s + 0] = -0.4, p.q[6 * s + 3] = 0.8, p.q[6 * s + 4] = -0.4;
       if (seed == 2)
         for (std::size_t s = 0; s < 2; ++s) p.q[15 + 7 * s + 3] = 0.0;
-      const double c = ik.solve(p, targets[0], nullptr, contact[0], opt.first_frame_iters);
+      const double c = ik.solve(p, targets[0], nullptr, opt.foot_lock ? contact[0] : std::array<bool, 2>{false, false},
+                                opt.first_frame_iters);
       if (c < best) best = c, cur = p;
     }
     cost_sum += best;
     solved.frames[0] = cur;
   }
   for (std::size_t t = 1; t < n; ++t) {
-    cost_sum += ik.solve(cur, targets[t], &solved.frames[t - 1], contact[t], opt.frame_iters);
+    cost_sum += ik.solve(cur, targets[t], &solved.frames[t - 1], opt.foot_lock ? contact[t] : std::array<bool, 2>{false, false},
+                         opt.frame_iters);
     solved.frames[t] = cur;
   }
 
@@ -232,6 +247,11 @@ inline RetargetResult retarget_clip(const mocap::BvhClip& clip, const std::strin
   RetargetResult res;
   res.motion = resample(solved, opt.fps_out);
   const std::size_t m = res.motion.frames.size();
+  for (Pose& p : res.motion.frames) {  // interpolated joint angles can dip a sole a few mm: lift it
+    fk.links(p, lf);
+    const double low = std::min(sole_height(lf.links[G1Ik::kFootL]), sole_height(lf.links[G1Ik::kFootR]));
+    if (low < 0.0) p.root_pos.z() -= low;
+  }
   // Targets and contacts at the output times (linear interpolation / nearest source frame).
   res.targets.resize(m);
   res.contact.resize(m);

@@ -1,0 +1,8 @@
+pamor_add_test(test_retarget test_bvh.cpp test_retarget.cpp)
+target_include_directories(test_retarget PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
+if(TARGET pamor)
+  pamor_add_test(test_retarget_cli test_retarget_cli.cpp)
+  target_compile_definitions(test_retarget_cli PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>")
+  target_include_directories(test_retarget_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
+  add_dependencies(test_retarget_cli pamor)
+endif()
