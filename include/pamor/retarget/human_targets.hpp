@@ -60,6 +60,7 @@ struct FrameTargets {
   std::array<Vec3<double>, 2> hand_dir{Vec3<double>::UnitX(), Vec3<double>::UnitX()};   // unit, world
   std::array<Vec3<double>, 2> toes{Vec3<double>::Zero(), Vec3<double>::Zero()};          // human toes (unscaled)
   std::array<Vec3<double>, 2> ankle_human{Vec3<double>::Zero(), Vec3<double>::Zero()};   // human ankles (unscaled)
+  double ground_z = -1e300;  ///< no sole point below this (the IK's ground clearance); default: off
 };
 
 /// The G1's rest geometry (q = 0) that the targets borrow.

@@ -3,7 +3,8 @@
 // joint limits (each step is projected back into the limits), a temporal term that pulls towards
 // the previous frame's solution and a weak one towards q = 0 (it settles the redundant joints,
 // e.g. the forearm roll). Residuals: the 14 keypoint positions, the orientations of pelvis, torso
-// and both feet (rotation vector of R * R_target^T) and the hand directions (wrist_yaw_link +x).
+// and both feet (rotation vector of R * R_target^T), the hand directions (wrist_yaw_link +x) and a
+// one-sided ground clearance of the sole points.
 // The Jacobian is analytic: every joint is revolute, so the column of joint j for a point p on a
 // descendant link is a_j x (p - o_j) (a_j its world axis, o_j its origin) and for an orientation a_j.
 // A solve allocates nothing: all matrices are fixed-size.
@@ -25,12 +26,28 @@ struct IkWeights {
   double locked_ankle = 4.0;  ///< ankle weight while its foot is locked to the ground
   double temporal = 0.05;     ///< per rad (joints, root orientation) and per m (root position)
   double rest = 0.01;         ///< per rad, towards q = 0
+  double ground = 3.0;        ///< per m of a sole point below FrameTargets::ground_z (one-sided)
 };
+
+/// The sole of each *_ankle_roll_link: the URDF's four collision spheres (centres, radius).
+inline constexpr double kSoleRadius = 0.005;
+inline const std::array<Vec3<double>, 4>& sole_points() {
+  static const std::array<Vec3<double>, 4> kCorners{Vec3<double>(-0.05, 0.025, -0.03), Vec3<double>(-0.05, -0.025, -0.03),
+                                                    Vec3<double>(0.12, 0.03, -0.03), Vec3<double>(0.12, -0.03, -0.03)};
+  return kCorners;
+}
+
+/// Lowest point of the sole of a foot link (world z).
+inline double sole_height(const RigidTransform<double>& foot) {
+  double z = 1e300;
+  for (const Vec3<double>& c : sole_points()) z = std::min(z, foot.apply(c).z());
+  return z - kSoleRadius;
+}
 
 class G1Ik {
  public:
   static constexpr int kDof = 6 + int(g1::kNumJoints);  // root translation, root rotation, joints
-  static constexpr int kRows = 3 * int(kNumKeypoints) + 3 * 4 + 3 * 2;
+  static constexpr int kRows = 3 * int(kNumKeypoints) + 3 * 4 + 3 * 2 + 8;  // + 4 sole points per foot
   using Jac = Eigen::Matrix<double, kRows, kDof>;
   using Res = Eigen::Matrix<double, kRows, 1>;
   using Vec = Eigen::Matrix<double, kDof, 1>;
@@ -202,6 +219,25 @@ class G1Ik {
     rotation_row(f.links[kFootR].R, t.foot[1], int(kFootR), w_.foot_rot);
     direction_row(f.links[kHandL].R.col(0), t.hand_dir[0], int(kHandL), w_.hand_dir);
     direction_row(f.links[kHandR].R.col(0), t.hand_dir[1], int(kHandR), w_.hand_dir);
+
+    // Ground clearance, one-sided: a sole point below the ground pulls up, one above costs nothing.
+    // It keeps a pitched swing foot from poking through the floor (the G1 has no toes), which would
+    // otherwise lift the whole body off the planted foot.
+    for (std::size_t foot : {kFootL, kFootR}) {
+      for (const Vec3<double>& c : sole_points()) {
+        const Vec3<double> p = f.links[foot].apply(c);
+        const double below = p.z() - kSoleRadius - t.ground_z;
+        r(row) = below < 0.0 ? w_.ground * below : 0.0;
+        if (jac && below < 0.0) {
+          J(row, 2) = w_.ground;
+          const Vec3<double> d = p - f.pelvis.p;
+          for (int c3 = 0; c3 < 3; ++c3) J(row, 3 + c3) = w_.ground * Vec3<double>::Unit(c3).cross(d).z();
+          for (std::size_t j = 0; j < g1::kNumJoints; ++j)
+            if (ancestor_[foot][j]) J(row, 6 + int(j)) = w_.ground * axis[j].cross(p - f.links[j].p).z();
+        }
+        ++row;
+      }
+    }
 
     double cost = 0.5 * r.squaredNorm();
     // Regularisers, diagonal in the parameters: temporal (towards prev) and rest (q towards 0).

@@ -49,15 +49,6 @@ struct RetargetResult {
   QualityMetrics quality;
 };
 
-/// Lowest point of the sole of a foot link (ankle_roll_link frame).
-inline double sole_height(const RigidTransform<double>& foot) {
-  static const std::array<Vec3<double>, 4> kCorners{Vec3<double>(-0.05, 0.025, -0.03), Vec3<double>(-0.05, -0.025, -0.03),
-                                                    Vec3<double>(0.12, 0.03, -0.03), Vec3<double>(0.12, -0.03, -0.03)};
-  double z = 1e300;
-  for (const Vec3<double>& c : kCorners) z = std::min(z, foot.apply(c).z());
-  return z - 0.005;
-}
-
 namespace detail {
 
 inline std::vector<std::array<bool, 2>> detect_contacts(const std::vector<FrameTargets>& t, double scale, double fps) {
@@ -175,6 +166,11 @@ inline RetargetResult retarget_clip(const mocap::BvhClip& clip, const std::strin
     return k;
   }();
   if (opt.foot_lock) detail::foot_lock(targets, contact);
+  {  // The ground in the targets' frame: under the lowest ankle target, at a flat foot's 0.035 m.
+    double low = 1e300;
+    for (const FrameTargets& f : targets) low = std::min({low, f.points[kLeftAnkle].z(), f.points[kRightAnkle].z()});
+    for (FrameTargets& f : targets) f.ground_z = low - 0.035;
+  }
 
   // IK, warm-started frame to frame.
   const G1Ik ik(opt.weights);
@@ -202,8 +198,9 @@ inline RetargetResult retarget_clip(const mocap::BvhClip& clip, const std::strin
     solved.frames[0] = cur;
   }
   for (std::size_t t = 1; t < n; ++t) {
-    cost_sum += ik.solve(cur, targets[t], &solved.frames[t - 1], opt.foot_lock ? contact[t] : std::array<bool, 2>{false, false},
-                         opt.frame_iters);
+    const std::array<bool, 2> lock = opt.foot_lock ? contact[t] : std::array<bool, 2>{false, false};
+    double c = ik.solve(cur, targets[t], &solved.frames[t - 1], lock, opt.frame_iters);
+    cost_sum += c;
     solved.frames[t] = cur;
   }
 
