@@ -13,5 +13,6 @@ int cmd_generate(int argc, char** argv);
 int cmd_info(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_quantize(int argc, char** argv);
+int cmd_retarget(int argc, char** argv);
 
 }  // namespace pamor::cli
