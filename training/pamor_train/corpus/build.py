@@ -117,7 +117,7 @@ def make_segments(bandai, g1, work: str, drops: Dict[str, dict]) -> List[dict]:
     return segs
 
 
-def check(pamor: Pamor, items: List[dict], work: str, name: str, drops: Dict[str, dict], skip: bool) -> List[dict]:
+def check(pamor: Pamor, items: List[dict], work: str, name: str, drops: Dict[str, dict], skip: bool, threads: int = 1) -> List[dict]:
     """Kinematic replay in MuJoCo (`pamor check --batch`); implausible sequences are dropped."""
     if skip:
         return items
@@ -126,7 +126,7 @@ def check(pamor: Pamor, items: List[dict], work: str, name: str, drops: Dict[str
     with open(lst, "w", encoding="utf-8") as f:
         f.write("".join(it["path"] + "\n" for it in items))
     log(f"MuJoCo check of {len(items)} {name}")
-    pamor.run(["check", "--batch", lst, "--fps", repr(FPS), "--json", out], ok=(0, 3), capture=False)
+    pamor.run(["check", "--batch", lst, "--fps", repr(FPS), "--json", out, "--threads", str(threads)], ok=(0, 3), capture=False)
     with open(out, encoding="utf-8") as f:
         res = json.load(f)
     by_path = {r["path"]: r for r in res["files"]}
@@ -228,7 +228,7 @@ def main(argv=None) -> int:
         bandai, retarget_reports, retarget_wall = retarget_bandai(pamor, bandai_in, work, a.threads, drops)
     g1 = resample_g1(pamor, g1_in, work, a.threads) if g1_in else []
     segs = make_segments(bandai, g1, work, drops)
-    segs = check(pamor, segs, work, "segments", drops, a.skip_mujoco_check)
+    segs = check(pamor, segs, work, "segments", drops, a.skip_mujoco_check, a.threads)
     log(f"{len(segs)} segments kept")
 
     sides = split.split_takes({(s["clip"].take, s["clip"].group, s["clip"].style) for s in segs}, a.held_out, a.seed)
@@ -246,7 +246,7 @@ def main(argv=None) -> int:
             for c in cs:
                 c["split"] = side
             chains += cs
-    chains = check(pamor, chains, work, "chains", drops, a.skip_mujoco_check)
+    chains = check(pamor, chains, work, "chains", drops, a.skip_mujoco_check, a.threads)
     log(f"{len(chains)} chains kept")
 
     seqs = segs + chains
