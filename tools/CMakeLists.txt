@@ -7,6 +7,18 @@ add_executable(pamor
   pamor/cmd_bench.cpp
   pamor/cmd_quantize.cpp)
 target_link_libraries(pamor PRIVATE pamor::core)
+# check/render need the MuJoCo plugin (render also its GL back end); without it they say so.
+if(TARGET pamor_mujoco)
+  target_sources(pamor PRIVATE pamor/cmd_check.cpp)
+  target_link_libraries(pamor PRIVATE pamor::mujoco)
+  target_compile_definitions(pamor PRIVATE PAMOR_HAVE_MUJOCO=1)
+endif()
+if(TARGET pamor_mujoco_render)
+  target_sources(pamor PRIVATE pamor/cmd_render.cpp)
+  target_link_libraries(pamor PRIVATE pamor::mujoco_render)
+  target_compile_definitions(pamor PRIVATE PAMOR_HAVE_MUJOCO_RENDER=1)
+endif()
+target_sources(pamor PRIVATE pamor/cmd_mujoco_missing.cpp)
 pamor_target_warnings(pamor)
 target_compile_definitions(pamor PRIVATE PAMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pamor_target_simd(pamor)

@@ -5,7 +5,7 @@ if(NOT mujoco_FOUND)
   return()
 endif()
 
-add_library(pamor_mujoco src/kinematic_model.cpp)
+add_library(pamor_mujoco src/kinematic_model.cpp src/plausibility.cpp)
 add_library(pamor::mujoco ALIAS pamor_mujoco)
 set_target_properties(pamor_mujoco PROPERTIES EXPORT_NAME mujoco)
 target_include_directories(pamor_mujoco PUBLIC

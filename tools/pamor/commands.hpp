@@ -10,5 +10,9 @@ int cmd_label(int argc, char** argv);
 int cmd_stats(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_quantize(int argc, char** argv);
+// MuJoCo plugin commands; in a build without the plugin (or without a GL back end for render)
+// they report that and return 2 (cmd_mujoco_missing.cpp).
+int cmd_check(int argc, char** argv);
+int cmd_render(int argc, char** argv);
 
 }  // namespace pamor::cli

@@ -44,6 +44,34 @@ const Command kCommands[] = {
      "cue statistics of a set of clips, as JSON",
      "  --fps F      the rate of every listed clip; each is resampled to 20 Hz first\n"
      "  --out S.json {\"mean\":{\"s\",\"bz\",\"theta\",\"speed\",\"accel\"},\"std\":{...},\"q_v\":[q10,q90],\"q_a\":[q10,q90]}\n"},
+    {"check", pamor::cli::cmd_check,
+     "pamor check --in M.csv --fps F [--json OUT.json] [thresholds] | pamor check --batch LIST.txt --fps F --json OUT.json [thresholds]",
+     "physical plausibility by kinematic replay in MuJoCo (MuJoCo plugin): exit 0 plausible, 3 implausible",
+     "  --in M.csv            one motion CSV; prints a summary, exit 0 if plausible, 3 if not (1 bad input, 2 usage)\n"
+     "  --batch LIST.txt      one motion CSV path per line ('#' comments, blank lines skipped; relative paths from\n"
+     "                        the current folder); exit 0 once the JSON is written, whatever was dropped\n"
+     "  --fps F               the clips' frame rate (frames are reported with their time)\n"
+     "  --json OUT.json       the report (batch: a record per clip and a summary of what was dropped and why)\n"
+     "  --model scene.xml     the G1 MuJoCo scene (default: the shipped assets/g1/mjcf/scene.xml)\n"
+     "  --min-root-height H   fail if the pelvis is below H m (default 0.40)\n"
+     "  --max-lean DEG        fail if the pelvis or torso z axis tilts more than DEG from vertical (default 60)\n"
+     "  --ground-tol M        fail if the robot penetrates the floor deeper than M m (default 0.02)\n"
+     "  --self-tol M          fail if two robot links interpenetrate deeper than M m (default 0.01)\n"
+     "  --limit-tol RAD       fail if a joint is more than RAD beyond its URDF limit (default 0.02)\n"},
+    {"render", pamor::cli::cmd_render,
+     "pamor render --in M.csv --fps F --out sheet.png [--frames N] [--cols C] [--size WxH] [--azimuth DEG] "
+     "[--elevation DEG] [--distance M] [--overlay K.csv] [--overlay-offset DX,DY,DZ] [--title TEXT]",
+     "offscreen contact sheet of a clip (MuJoCo plugin; EGL or OSMesa, no display needed)",
+     "  --in M.csv --fps F          the clip\n"
+     "  --out sheet.png             the PNG (written atomically)\n"
+     "  --frames N                  tiles, evenly spaced over the clip from first to last frame (default 8)\n"
+     "  --cols C                    tiles per row (default min(N, 4))\n"
+     "  --size WxH                  pixels per tile (default 320x400)\n"
+     "  --azimuth/--elevation DEG   camera direction, fixed over the clip (default 150, -15); it tracks the pelvis\n"
+     "  --distance M                camera distance (default 3.0)\n"
+     "  --overlay K.csv             keypoints as 'pamor fk' writes them (header, 42 columns), drawn as a stick figure\n"
+     "  --overlay-offset DX,DY,DZ   where the stick figure is drawn relative to its data (default 0,1,0: 1 m to the left)\n"
+     "  --title TEXT                a line of text on the first tile\n"},
     {"bench", pamor::cli::cmd_bench,
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
      "time whole primitives on random weights against the read-bandwidth floor measured in the same run",

@@ -66,6 +66,8 @@ KinematicModel::KinematicModel(const std::string& path) {
     m_ = mj_loadXML(path.c_str(), nullptr, err, sizeof err);
   }
   if (!m_) throw Error(path + ": MuJoCo could not load the model: " + err);
+  // Room for the contacts of a badly penetrating pose (the default 100 fill up and drop contacts).
+  if (m_->nconmax < 2000) m_->nconmax = 2000;
   d_ = mj_makeData(m_);
   for (int j = 0; j < m_->njnt; ++j)
     if (m_->jnt_type[j] == mjJNT_FREE) root_qpos_ = m_->jnt_qposadr[j];
@@ -82,15 +84,11 @@ KinematicModel::~KinematicModel() {
   if (m_) mj_deleteModel(m_);
 }
 
-void KinematicModel::set_pose(const Pose& pose) {
+void KinematicModel::set_pose(const double root[3], const double quat_wxyz[4], const double* q) {
   mjtNum* qpos = d_->qpos;
-  for (int k = 0; k < 3; ++k) qpos[root_qpos_ + k] = pose.root_pos[k];
-  const Quat<double> q = pose.root_rot.normalized();
-  qpos[root_qpos_ + 3] = q.w();  // MuJoCo stores w first
-  qpos[root_qpos_ + 4] = q.x();
-  qpos[root_qpos_ + 5] = q.y();
-  qpos[root_qpos_ + 6] = q.z();
-  for (std::size_t i = 0; i < g1::kNumJoints; ++i) qpos[joint_qpos_[i]] = pose.q[i];
+  for (int k = 0; k < 3; ++k) qpos[root_qpos_ + k] = root[k];
+  for (int k = 0; k < 4; ++k) qpos[root_qpos_ + 3 + k] = quat_wxyz[k];  // MuJoCo stores w first too
+  for (std::size_t i = 0; i < g1::kNumJoints; ++i) qpos[joint_qpos_[i]] = q[i];
   mj_kinematics(m_, d_);
 }
 
