@@ -17,6 +17,25 @@ install(DIRECTORY include/pamor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS pamor_mujoco EXPORT pamorMujocoTargets)
 install(EXPORT pamorMujocoTargets NAMESPACE pamor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
 
+# pamor::mujoco_render: offscreen rendering and PNG files, only where a GL back end and libpng exist.
+include(PamorFindOffscreenGL)
+find_package(PNG QUIET)
+set(PAMOR_MUJOCO_RENDER_GL "")
+if(PAMOR_OFFSCREEN_GL AND TARGET PNG::PNG)
+  add_library(pamor_mujoco_render src/offscreen_renderer.cpp src/image.cpp)
+  add_library(pamor::mujoco_render ALIAS pamor_mujoco_render)
+  set_target_properties(pamor_mujoco_render PROPERTIES EXPORT_NAME mujoco_render)
+  target_link_libraries(pamor_mujoco_render PUBLIC pamor::mujoco PRIVATE PNG::PNG pamor_deps::offscreen_gl)
+  pamor_target_warnings(pamor_mujoco_render)
+  install(TARGETS pamor_mujoco_render EXPORT pamorMujocoTargets)
+  set(PAMOR_MUJOCO_RENDER_GL ${PAMOR_OFFSCREEN_GL})
+  message(STATUS "pamor: MuJoCo renderer with ${PAMOR_OFFSCREEN_GL} and libpng")
+else()
+  message(STATUS "pamor: MuJoCo renderer skipped: needs EGL (libegl-dev libegl-mesa0 libgl1-mesa-dri) or OSMesa "
+                 "(libosmesa6-dev), and libpng-dev")
+endif()
+set(PAMOR_MUJOCO_RENDER_GL "${PAMOR_MUJOCO_RENDER_GL}" PARENT_SCOPE)
+
 list(APPEND PAMOR_ENABLED_PLUGINS mujoco)
 set(PAMOR_ENABLED_PLUGINS "${PAMOR_ENABLED_PLUGINS}" PARENT_SCOPE)
 

@@ -59,19 +59,22 @@ const Command kCommands[] = {
      "  --self-tol M          fail if two robot links interpenetrate deeper than M m (default 0.01)\n"
      "  --limit-tol RAD       fail if a joint is more than RAD beyond its URDF limit (default 0.02)\n"},
     {"render", pamor::cli::cmd_render,
-     "pamor render --in M.csv --fps F --out sheet.png [--frames N] [--cols C] [--size WxH] [--azimuth DEG] "
-     "[--elevation DEG] [--distance M] [--overlay K.csv] [--overlay-offset DX,DY,DZ] [--title TEXT]",
+     "pamor render --in M.csv --fps F --out sheet.png [--frames N] [--cols C] [--size WxH] [--camera AZ,EL,DIST] "
+     "[--overlay K.csv] [--overlay-offset DX,DY,DZ] [--title TEXT]",
      "offscreen contact sheet of a clip (MuJoCo plugin; EGL or OSMesa, no display needed)",
      "  --in M.csv --fps F          the clip\n"
      "  --out sheet.png             the PNG (written atomically)\n"
-     "  --frames N                  tiles, evenly spaced over the clip from first to last frame (default 8)\n"
+     "  --frames N                  tiles, evenly spaced from the first to the last frame (default 8)\n"
      "  --cols C                    tiles per row (default min(N, 4))\n"
      "  --size WxH                  pixels per tile (default 320x400)\n"
-     "  --azimuth/--elevation DEG   camera direction, fixed over the clip (default 150, -15); it tracks the pelvis\n"
-     "  --distance M                camera distance (default 3.0)\n"
-     "  --overlay K.csv             keypoints as 'pamor fk' writes them (header, 42 columns), drawn as a stick figure\n"
-     "  --overlay-offset DX,DY,DZ   where the stick figure is drawn relative to its data (default 0,1,0: 1 m to the left)\n"
-     "  --title TEXT                a line of text on the first tile\n"},
+     "  --camera AZ,EL,DIST         fixed azimuth and elevation (deg) and distance (m) of the camera, which\n"
+     "                              tracks the pelvis (default 150,-15,3)\n"
+     "  --overlay K.csv             keypoints as 'pamor fk' writes them (header, 42 columns, one row per clip\n"
+     "                              frame), drawn as a stick figure\n"
+     "  --overlay-offset DX,DY,DZ   added to the stick figure (default 0,1,0: 1 m to the robot's left; 0,0,0\n"
+     "                              draws it on the robot)\n"
+     "  --title TEXT                a line of text on the first tile\n"
+     "  --model scene.xml           the G1 MuJoCo scene (default: the shipped assets/g1/mjcf/scene.xml)\n"},
     {"bench", pamor::cli::cmd_bench,
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
      "time whole primitives on random weights against the read-bandwidth floor measured in the same run",

@@ -1,0 +1,130 @@
+// pamor render: an offscreen contact sheet of a clip, optionally beside a keypoint stick figure.
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "args.hpp"
+#include "commands.hpp"
+#include "mujoco_assets.hpp"
+#include "pamor/io/numeric_csv.hpp"
+#include "pamor/kinematics/forward_kinematics.hpp"
+#include "pamor/motion/motion_csv.hpp"
+#include "pamor/mujoco/offscreen_renderer.hpp"
+
+namespace pamor::cli {
+namespace {
+
+int int_option(const Args& a, const char* name, int def, int lo, int hi) {
+  if (!a.has(name)) return def;
+  const std::string s = a.str(name);
+  char* end = nullptr;
+  const long v = std::strtol(s.c_str(), &end, 10);
+  if (s.empty() || *end != '\0' || v < lo || v > hi)
+    throw UsageError(std::string(name) + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
+                     ", got '" + s + "'");
+  return static_cast<int>(v);
+}
+
+// "a,b,c" (or "WxH" with sep 'x') as finite numbers.
+std::vector<double> number_list(const Args& a, const char* name, char sep, std::size_t count) {
+  const std::string s = a.str(name);
+  std::vector<double> out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t end = s.find(sep, start);
+    const std::string part = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    char* e = nullptr;
+    const double v = std::strtod(part.c_str(), &e);
+    if (part.empty() || *e != '\0' || !std::isfinite(v)) break;
+    out.push_back(v);
+    if (end == std::string::npos) break;
+    start = end + 1;
+  }
+  if (out.size() != count || std::count(s.begin(), s.end(), sep) != static_cast<long>(count - 1))
+    throw UsageError(std::string(name) + " needs " + std::to_string(count) + " numbers separated by '" + sep + "', got '" +
+                     s + "'");
+  return out;
+}
+
+}  // namespace
+
+int cmd_render(int argc, char** argv) {
+  const Args args(argc, argv,
+                  {"--in", "--fps", "--out", "--frames", "--cols", "--size", "--camera", "--overlay", "--overlay-offset",
+                   "--title", "--model"},
+                  {});
+  if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
+  const std::string in = args.str("--in"), out = args.str("--out");
+  const double fps = args.number("--fps", true);
+  if (out.empty()) throw UsageError("--out needs a file name");
+  const int n = int_option(args, "--frames", 8, 1, 256);
+  const int cols = int_option(args, "--cols", std::min(n, 4), 1, 256);
+  int tile_w = 320, tile_h = 400;
+  if (args.has("--size")) {
+    const std::vector<double> wh = number_list(args, "--size", 'x', 2);
+    if (wh[0] != std::floor(wh[0]) || wh[1] != std::floor(wh[1]) || wh[0] < 16 || wh[1] < 16 || wh[0] > 4096 || wh[1] > 4096)
+      throw UsageError("--size must be WxH with whole numbers from 16 to 4096, got '" + args.str("--size") + "'");
+    tile_w = static_cast<int>(wh[0]);
+    tile_h = static_cast<int>(wh[1]);
+  }
+  if (static_cast<long>(tile_w) * std::min(n, cols) > 16384 || static_cast<long>(tile_h) * ((n + cols - 1) / cols) > 16384)
+    throw UsageError("the sheet would be larger than 16384 pixels a side");
+  mujoco::CameraView view;
+  if (args.has("--camera")) {
+    const std::vector<double> c = number_list(args, "--camera", ',', 3);
+    if (!(c[2] > 0)) throw UsageError("--camera distance must be positive");
+    view.azimuth = c[0];
+    view.elevation = c[1];
+    view.distance = c[2];
+  }
+  std::array<double, 3> offset{0.0, 1.0, 0.0};
+  if (args.has("--overlay-offset")) {
+    const std::vector<double> o = number_list(args, "--overlay-offset", ',', 3);
+    offset = {o[0], o[1], o[2]};
+  }
+
+  // All input is read and checked before the GL context exists or anything is written.
+  const Motion m = read_motion_csv(in, fps);
+  if (m.frames.empty()) throw Error(in + ": no frames");
+  if (static_cast<std::size_t>(n) > m.frames.size())
+    throw Error(in + ": has " + std::to_string(m.frames.size()) + " frames, fewer than --frames " + std::to_string(n));
+  NumericTable overlay;
+  if (args.has("--overlay")) {
+    const std::string k = args.str("--overlay");
+    overlay = read_numeric_csv(k, 3 * kNumKeypoints, CsvHeader::kRequired);
+    if (overlay.rows() != m.frames.size())
+      throw Error(k + ": has " + std::to_string(overlay.rows()) + " keypoint rows, the clip " + in + " has " +
+                  std::to_string(m.frames.size()) + " frames");
+  }
+
+  mujoco::OffscreenRenderer renderer(args.has("--model") ? args.str("--model") : default_g1_scene(), tile_w, tile_h);
+  std::vector<mujoco::Image> tiles;
+  for (int i = 0; i < n; ++i) {
+    // Evenly spaced from the first frame to the last.
+    const std::size_t f = n == 1 ? 0
+                                 : static_cast<std::size_t>(std::lround(static_cast<double>(i) *
+                                                                        static_cast<double>(m.frames.size() - 1) / (n - 1)));
+    const Pose& p = m.frames[f];
+    // The camera tracks the pelvis (a little below it, to frame the whole body), and the point
+    // between robot and stick figure when there is one.
+    view.lookat = {p.root_pos.x(), p.root_pos.y(), p.root_pos.z() - 0.15};
+    mujoco::StickFigure fig;
+    if (overlay.rows()) {
+      for (std::size_t c = 0; c < fig.points.size(); ++c) fig.points[c] = overlay.row(f)[c];
+      fig.offset = offset;
+      for (std::size_t k = 0; k < 3; ++k) view.lookat[k] += 0.5 * offset[k];
+    }
+    char label[64];
+    std::snprintf(label, sizeof label, "t = %.2f s (frame %zu)", static_cast<double>(f) / fps, f);
+    tiles.push_back(renderer.render(p, view, overlay.rows() ? &fig : nullptr, label,
+                                    i == 0 && args.has("--title") ? args.str("--title") : ""));
+  }
+  mujoco::write_png(out, mujoco::tile_images(tiles, cols));
+  std::printf("%s: %d frames of %s in a %dx%d sheet (%s)\n", out.c_str(), n, in.c_str(), tile_w * std::min(n, cols),
+              tile_h * ((n + cols - 1) / cols), mujoco::OffscreenRenderer::backend());
+  return 0;
+}
+
+}  // namespace pamor::cli
