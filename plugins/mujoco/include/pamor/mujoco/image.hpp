@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "pamor/util/error.hpp"
+
 namespace pamor::mujoco {
 
 struct Image {
