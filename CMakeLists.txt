@@ -40,6 +40,11 @@ target_compile_features(pamor_core INTERFACE cxx_std_17)
 # Where the shipped data (robot model, fixtures) lives, for tools and tests in the build tree.
 set(PAMOR_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
+# Before the plugins: their tests are only registered with ctest where testing is already enabled.
+if(PAMOR_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # --- plugins: each is skipped, with a message, when its dependency is missing --------------------
 set(PAMOR_ENABLED_PLUGINS "")
 foreach(plugin mujoco lcm dds)
