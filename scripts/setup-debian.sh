@@ -5,7 +5,8 @@ set -euo pipefail
 
 declare -A GROUP=(
   [build]="cmake ninja-build g++ libeigen3-dev libxsimd-dev libgtest-dev libgmock-dev"
-  [mujoco]="libmujoco-dev"
+  # libmujoco-dev for the plugin; EGL (or OSMesa), Mesa's software GL and libpng for its offscreen renderer
+  [mujoco]="libmujoco-dev libegl-dev libegl-mesa0 libopengl-dev libgl1-mesa-dri libgles-dev libosmesa6-dev libpng-dev"
   [python]="python3-numpy python3-torch python3-regex libopenblas0-openmp"
 )
 groups=("$@")
