@@ -4,3 +4,11 @@ if(TARGET pamor)
   target_include_directories(test_cli PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
   add_dependencies(test_cli pamor)
 endif()
+
+# pamor check/render in builds without the MuJoCo plugin or its renderer (e.g. the sanitizer build).
+if(TARGET pamor)
+  pamor_add_test(test_cli_no_mujoco test_cli_no_mujoco.cpp)
+  target_compile_definitions(test_cli_no_mujoco PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>"
+    $<$<TARGET_EXISTS:pamor_mujoco>:PAMOR_HAVE_MUJOCO=1> $<$<TARGET_EXISTS:pamor_mujoco_render>:PAMOR_HAVE_MUJOCO_RENDER=1>)
+  add_dependencies(test_cli_no_mujoco pamor)
+endif()

@@ -73,7 +73,7 @@ const Command kCommands[] = {
      "                              frame), drawn as a stick figure\n"
      "  --overlay-offset DX,DY,DZ   added to the stick figure (default 0,1,0: 1 m to the robot's left; 0,0,0\n"
      "                              draws it on the robot)\n"
-     "  --title TEXT                a line of text on the first tile\n"
+     "  --title TEXT                a line of text at the bottom of the first tile (clipped to its width)\n"
      "  --model scene.xml           the G1 MuJoCo scene (default: the shipped assets/g1/mjcf/scene.xml)\n"},
     {"bench", pamor::cli::cmd_bench,
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
