@@ -7,4 +7,5 @@ add_test(NAME install_and_find_package
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
     -DGENERATOR=${CMAKE_GENERATOR}
     -DWITH_MUJOCO=$<TARGET_EXISTS:pamor_mujoco>
+    -DWITH_MUJOCO_RENDER=$<TARGET_EXISTS:pamor_mujoco_render>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
