@@ -65,7 +65,7 @@ Value report_json(const std::string& file, const mj::PlausibilityReport& r, doub
   for (const std::string& s : r.reasons(fps)) reasons.push_back(Value::from_string(s));
   for (std::size_t i = 0; i < mj::kNumChecks; ++i)
     if (r.checks[i].failed) failed.push_back(Value::from_string(mj::check_name(static_cast<mj::Check>(i))));
-  return Value::from_object({{"file", Value::from_string(file)},
+  return Value::from_object({{"path", Value::from_string(file)},
                              {"frames", Value::from_number(static_cast<double>(r.frames))},
                              {"pass", Value::from_bool(r.pass)},
                              {"failed", Value::from_array(std::move(failed))},
@@ -142,9 +142,10 @@ int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t,
       records.push_back(report_json(f, r, fps));
     } catch (const Error& e) {
       ++unreadable;
-      records.push_back(Value::from_object({{"file", Value::from_string(f)},
+      records.push_back(Value::from_object({{"path", Value::from_string(f)},
                                             {"pass", Value::from_bool(false)},
                                             {"failed", Value::from_array({Value::from_string("input")})},
+                                            {"reasons", Value::from_array({Value::from_string(std::string("input: ") + e.what())})},
                                             {"error", Value::from_string(e.what())}}));
     }
   }
@@ -162,7 +163,7 @@ int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t,
   write_json(out, Value::from_object({{"fps", Value::from_number(fps)},
                                       {"thresholds", thresholds_json(t)},
                                       {"summary", summary},
-                                      {"clips", Value::from_array(std::move(records))}}));
+                                      {"files", Value::from_array(std::move(records))}}));
   std::printf("%zu clips: %zu kept, %zu dropped (%zu unreadable)", files.size(), kept, dropped, unreadable);
   for (const auto& [name, n] : dropped_by) std::printf(", %s %g", name.c_str(), n);
   std::printf("; %.1f clips/s, %.0f frames/s\n", static_cast<double>(files.size()) / secs, static_cast<double>(frames) / secs);

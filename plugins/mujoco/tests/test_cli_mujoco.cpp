@@ -173,14 +173,16 @@ TEST(CliCheck, BatchRecordsEveryClipAndWhyItWasDropped) {
   EXPECT_EQ(s.at("dropped_by").at("input").as_number(), 1);
   EXPECT_EQ(s.at("dropped_by").at("ground_penetration").as_number(), 1);
   EXPECT_EQ(s.at("frames_checked").as_number(), 3 * 442);
-  const auto& clips = j.at("clips").as_array();
+  const auto& clips = j.at("files").as_array();
   ASSERT_EQ(clips.size(), 4u);
-  EXPECT_EQ(clips[0].at("file").as_string(), kClip);
+  EXPECT_EQ(clips[0].at("path").as_string(), kClip);
   EXPECT_TRUE(clips[0].at("pass").as_bool());
-  EXPECT_EQ(clips[1].at("file").as_string(), sunk);
+  EXPECT_EQ(clips[1].at("path").as_string(), sunk);
   EXPECT_EQ(clips[1].at("failed").as_array()[0].as_string(), "ground_penetration");
   EXPECT_NE(clips[2].at("error").as_string().find("gone.csv: cannot open"), std::string::npos);
-  EXPECT_EQ(clips[3].at("file").as_string(), kClip);  // surrounding blanks trimmed
+  EXPECT_EQ(clips[2].at("failed").as_array()[0].as_string(), "input");
+  EXPECT_NE(clips[2].at("reasons").as_array()[0].as_string().find("input: "), std::string::npos);
+  EXPECT_EQ(clips[3].at("path").as_string(), kClip);  // surrounding blanks trimmed
 
   // An unreadable or empty list is bad input: no report.
   EXPECT_EQ(pamor_cli("check --batch " + dir.file("nolist.txt") + " --fps 60 --json " + dir.file("c.json")).status, 1);
