@@ -1,8 +1,14 @@
 // pamor check: the MuJoCo plausibility filter on one clip or on a list of clips.
+#include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <exception>
 #include <fstream>
 #include <map>
+#include <memory>
+#include <mutex>
+#include <thread>
 
 #include "args.hpp"
 #include "commands.hpp"
@@ -123,31 +129,74 @@ std::vector<std::string> read_list(const std::string& path) {
   return files;
 }
 
-int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t, mj::PlausibilityFilter& filter) {
+// One clip's outcome in a batch: its report, or why it could not be read.
+struct BatchItem {
+  bool readable = false;
+  mj::PlausibilityReport report;
+  std::string error;
+};
+
+int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t, const std::string& scene) {
   if (!args.has("--json")) throw UsageError("--batch needs --json OUT.json");
   const std::string out = args.str("--json");
+  int threads = 1;
+  if (args.has("--threads")) {
+    const double n = args.number("--threads", true);
+    if (n != std::floor(n) || n > 64) throw UsageError("--threads must be a whole number from 1 to 64, got " + args.str("--threads"));
+    threads = static_cast<int>(n);
+  }
   const std::vector<std::string> files = read_list(args.str("--batch"));
+  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), files.size()));
+  // One model per worker (MuJoCo's data is per thread); loaded one after another, as XML loading
+  // is not known to be thread-safe in 2.2.2.
+  std::vector<std::unique_ptr<mj::PlausibilityFilter>> filters;
+  for (int k = 0; k < threads; ++k) filters.push_back(std::make_unique<mj::PlausibilityFilter>(scene));
   const auto t0 = std::chrono::steady_clock::now();
+  std::vector<BatchItem> items(files.size());
+  std::atomic<std::size_t> next{0};
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  const auto work = [&](mj::PlausibilityFilter& filter) {
+    try {
+      for (std::size_t i; (i = next++) < files.size();) {
+        try {
+          items[i].report = filter.evaluate(read_clip(files[i], fps), t);
+          items[i].readable = true;
+        } catch (const Error& e) {
+          items[i].error = e.what();
+        }
+      }
+    } catch (...) {  // not a data error (e.g. out of memory): stop and report it from the main thread
+      const std::lock_guard<std::mutex> lock(failure_mutex);
+      failure = std::current_exception();
+      next = files.size();
+    }
+  };
+  std::vector<std::thread> pool;
+  for (int k = 1; k < threads; ++k) pool.emplace_back(work, std::ref(*filters[static_cast<std::size_t>(k)]));
+  work(*filters[0]);
+  for (std::thread& th : pool) th.join();
+  if (failure) std::rethrow_exception(failure);
+
   Value::Array records;
   std::map<std::string, double> dropped_by;  // a clip that fails several checks counts under each
   std::size_t kept = 0, unreadable = 0, frames = 0;
-  for (const std::string& f : files) {
-    try {
-      const Motion m = read_clip(f, fps);
-      const mj::PlausibilityReport r = filter.evaluate(m, t);
-      frames += r.frames;
-      if (r.pass) ++kept;
-      for (std::size_t i = 0; i < mj::kNumChecks; ++i)
-        if (r.checks[i].failed) dropped_by[mj::check_name(static_cast<mj::Check>(i))] += 1;
-      records.push_back(report_json(f, r, fps));
-    } catch (const Error& e) {
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    const BatchItem& it = items[i];
+    if (!it.readable) {
       ++unreadable;
-      records.push_back(Value::from_object({{"path", Value::from_string(f)},
+      records.push_back(Value::from_object({{"path", Value::from_string(files[i])},
                                             {"pass", Value::from_bool(false)},
                                             {"failed", Value::from_array({Value::from_string("input")})},
-                                            {"reasons", Value::from_array({Value::from_string(std::string("input: ") + e.what())})},
-                                            {"error", Value::from_string(e.what())}}));
+                                            {"reasons", Value::from_array({Value::from_string("input: " + it.error)})},
+                                            {"error", Value::from_string(it.error)}}));
+      continue;
     }
+    frames += it.report.frames;
+    if (it.report.pass) ++kept;
+    for (std::size_t c = 0; c < mj::kNumChecks; ++c)
+      if (it.report.checks[c].failed) dropped_by[mj::check_name(static_cast<mj::Check>(c))] += 1;
+    records.push_back(report_json(files[i], it.report, fps));
   }
   const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Value::Object by;
@@ -159,14 +208,16 @@ int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t,
                                             {"dropped", Value::from_number(static_cast<double>(dropped))},
                                             {"dropped_by", Value::from_object(std::move(by))},
                                             {"frames_checked", Value::from_number(static_cast<double>(frames))},
-                                            {"seconds", Value::from_number(secs)}});
+                                            {"seconds", Value::from_number(secs)},
+                                            {"threads", Value::from_number(threads)}});
   write_json(out, Value::from_object({{"fps", Value::from_number(fps)},
                                       {"thresholds", thresholds_json(t)},
                                       {"summary", summary},
                                       {"files", Value::from_array(std::move(records))}}));
   std::printf("%zu clips: %zu kept, %zu dropped (%zu unreadable)", files.size(), kept, dropped, unreadable);
   for (const auto& [name, n] : dropped_by) std::printf(", %s %g", name.c_str(), n);
-  std::printf("; %.1f clips/s, %.0f frames/s\n", static_cast<double>(files.size()) / secs, static_cast<double>(frames) / secs);
+  std::printf("; %.1f clips/s, %.0f frames/s (%d thread%s)\n", static_cast<double>(files.size()) / secs,
+              static_cast<double>(frames) / secs, threads, threads == 1 ? "" : "s");
   return 0;
 }
 
@@ -175,7 +226,7 @@ int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t,
 int cmd_check(int argc, char** argv) {
   const Args args(argc, argv,
                   {"--in", "--batch", "--fps", "--json", "--model", "--min-root-height", "--max-lean", "--ground-tol",
-                   "--self-tol", "--limit-tol"},
+                   "--self-tol", "--limit-tol", "--threads"},
                   {});
   if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
   if (args.has("--in") == args.has("--batch")) throw UsageError("give exactly one of --in M.csv and --batch LIST.txt");
@@ -183,6 +234,7 @@ int cmd_check(int argc, char** argv) {
   const mj::PlausibilityThresholds t = thresholds_from(args);
   if (args.has("--json") && args.str("--json").empty()) throw UsageError("--json needs a file name");
   if (args.has("--in")) {
+    if (args.has("--threads")) throw UsageError("--threads is for --batch");
     const std::string in = args.str("--in");
     const Motion m = read_clip(in, fps);  // bad input is reported before the model loads
     mj::PlausibilityFilter filter(args.has("--model") ? args.str("--model") : default_g1_scene());
@@ -197,8 +249,7 @@ int cmd_check(int argc, char** argv) {
     print_summary(in, r, fps);
     return r.pass ? 0 : kImplausible;
   }
-  mj::PlausibilityFilter filter(args.has("--model") ? args.str("--model") : default_g1_scene());
-  return run_batch(args, fps, t, filter);
+  return run_batch(args, fps, t, args.has("--model") ? args.str("--model") : default_g1_scene());
 }
 
 }  // namespace pamor::cli

@@ -67,13 +67,14 @@ const Command kCommands[] = {
      "  Prints, per primitive, the commanded valence/arousal and those the labeller measures on the motion\n"
      "  generated (with the model's own statistics), then the time per primitive.\n"},
     {"check", pamor::cli::cmd_check,
-     "pamor check --in M.csv --fps F [--json OUT.json] [thresholds] | pamor check --batch LIST.txt --fps F --json OUT.json [thresholds]",
+     "pamor check --in M.csv --fps F [--json OUT.json] [thresholds] | pamor check --batch LIST.txt --fps F --json OUT.json [--threads N] [thresholds]",
      "physical plausibility by kinematic replay in MuJoCo (MuJoCo plugin): exit 0 plausible, 3 implausible",
      "  --in M.csv            one motion CSV; prints a summary, exit 0 if plausible, 3 if not (1 bad input, 2 usage)\n"
      "  --batch LIST.txt      one motion CSV path per line ('#' comments, blank lines skipped; relative paths from\n"
      "                        the current folder); exit 0 once the JSON is written, whatever was dropped\n"
      "  --fps F               the clips' frame rate (frames are reported with their time)\n"
      "  --json OUT.json       the report (batch: a record per clip and a summary of what was dropped and why)\n"
+     "  --threads N           batch only: clips checked by N workers, each with its own model (default 1)\n"
      "  --model scene.xml     the G1 MuJoCo scene (default: the shipped assets/g1/mjcf/scene.xml)\n"
      "  --min-root-height H   fail if the pelvis is below H m (default 0.40)\n"
      "  --max-lean DEG        fail if the pelvis or torso z axis tilts more than DEG from vertical (default 60)\n"

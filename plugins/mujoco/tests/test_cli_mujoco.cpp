@@ -149,7 +149,9 @@ TEST(CliCheck, UsageErrorsAreExitTwo) {
   for (const std::string& args : std::vector<std::string>{"check --in " + kClip, "check --fps 60", "check --in " + kClip + " --batch x.txt --fps 60",
         "check --in " + kClip + " --fps 60 --ground-tol -1", "check --in " + kClip + " --fps 60 --max-lean 0",
         "check --in " + kClip + " --fps 60 --self-tol abc", "check --batch x.txt --fps 60",
-        "check --in " + kClip + " --fps 60 --frobnicate 1", "check --in " + kClip + " --fps -60"}) {
+        "check --in " + kClip + " --fps 60 --frobnicate 1", "check --in " + kClip + " --fps -60",
+        "check --in " + kClip + " --fps 60 --threads 2", "check --batch x.txt --fps 60 --json o.json --threads 0",
+        "check --batch x.txt --fps 60 --json o.json --threads 1.5"}) {
     const Result r = pamor_cli(args);
     EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
     EXPECT_NE(r.output.find("usage: pamor check"), std::string::npos) << r.output;
@@ -183,6 +185,14 @@ TEST(CliCheck, BatchRecordsEveryClipAndWhyItWasDropped) {
   EXPECT_EQ(clips[2].at("failed").as_array()[0].as_string(), "input");
   EXPECT_NE(clips[2].at("reasons").as_array()[0].as_string().find("input: "), std::string::npos);
   EXPECT_EQ(clips[3].at("path").as_string(), kClip);  // surrounding blanks trimmed
+
+  // Workers change nothing but the time: the same records in the same order.
+  const Result r2 = pamor_cli("check --batch " + list + " --fps 60 --threads 3 --json " + dir.file("b2.json"));
+  ASSERT_EQ(r2.status, 0) << r2.output;
+  const auto j2 = read_json(dir.file("b2.json"));
+  EXPECT_EQ(j2.at("summary").at("threads").as_number(), 3);
+  EXPECT_EQ(pamor::json::dump(j2.at("files")), pamor::json::dump(j.at("files")));
+  EXPECT_EQ(pamor::json::dump(j2.at("summary").at("dropped_by")), pamor::json::dump(s.at("dropped_by")));
 
   // An unreadable or empty list is bad input: no report.
   EXPECT_EQ(pamor_cli("check --batch " + dir.file("nolist.txt") + " --fps 60 --json " + dir.file("c.json")).status, 1);
