@@ -64,7 +64,7 @@ std::vector<std::string> PlausibilityReport::reasons(double fps) const {
     if (id == Check::kFinite) {
       s += std::to_string(c.frames_failed) + " frame(s) with NaN or infinity, first at frame " + std::to_string(c.frame);
     } else {
-      const int digits = id == Check::kLean ? 1 : id == Check::kJointLimit ? 3 : 3;
+      const int digits = id == Check::kLean ? 1 : 3;
       s += fmt(c.worst, digits) + " " + check_unit(id) + " at frame " + std::to_string(c.frame);
       if (fps > 0) s += " (t=" + fmt(static_cast<double>(c.frame) / fps, 2) + " s)";
       if (!c.where.empty()) s += ", " + c.where;
