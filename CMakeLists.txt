@@ -40,6 +40,11 @@ target_compile_features(pamor_core INTERFACE cxx_std_17)
 # Where the shipped data (robot model, fixtures) lives, for tools and tests in the build tree.
 set(PAMOR_ASSETS_DIR "${CMAKE_CURRENT_SOURCE_DIR}/assets")
 
+# Before the plugins: their tests are only registered with ctest where testing is already enabled.
+if(PAMOR_BUILD_TESTS)
+  enable_testing()
+endif()
+
 # --- plugins: each is skipped, with a message, when its dependency is missing --------------------
 set(PAMOR_ENABLED_PLUGINS "")
 foreach(plugin mujoco lcm dds)
@@ -80,7 +85,7 @@ configure_package_config_file(cmake/pamorConfig.cmake.in ${CMAKE_CURRENT_BINARY_
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pamorConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pamorConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/pamorConfigVersion.cmake
-  cmake/PamorXsimd.cmake cmake/PamorFindMujoco.cmake cmake/PamorSimd.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
+  cmake/PamorXsimd.cmake cmake/PamorFindMujoco.cmake cmake/PamorFindOffscreenGL.cmake cmake/PamorSimd.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pamor/assets)
 
 message(STATUS "pamor ${PROJECT_VERSION}: plugins [${PAMOR_ENABLED_PLUGINS}]")

@@ -72,6 +72,38 @@ const Command kCommands[] = {
      "  --va-stats    print only the labeller statistics the model was trained with, as 'pamor stats' writes them\n"
      "  --selftest    re-run the stored self-test vectors (prompt embeddings and a 3-primitive rollout with\n"
      "                injected noise, computed by PyTorch); exit 3 if this build does not reproduce them to 1e-4\n"},
+    {"check", pamor::cli::cmd_check,
+     "pamor check --in M.csv --fps F [--json OUT.json] [thresholds] | pamor check --batch LIST.txt --fps F --json OUT.json [--threads N] [thresholds]",
+     "physical plausibility by kinematic replay in MuJoCo (MuJoCo plugin): exit 0 plausible, 3 implausible",
+     "  --in M.csv            one motion CSV; prints a summary, exit 0 if plausible, 3 if not (1 bad input, 2 usage)\n"
+     "  --batch LIST.txt      one motion CSV path per line ('#' comments, blank lines skipped; relative paths from\n"
+     "                        the current folder); exit 0 once the JSON is written, whatever was dropped\n"
+     "  --fps F               the clips' frame rate (frames are reported with their time)\n"
+     "  --json OUT.json       the report (batch: a record per clip and a summary of what was dropped and why)\n"
+     "  --threads N           batch only: clips checked by N workers, each with its own model (default 1)\n"
+     "  --model scene.xml     the G1 MuJoCo scene (default: the shipped assets/g1/mjcf/scene.xml)\n"
+     "  --min-root-height H   fail if the pelvis is below H m (default 0.40)\n"
+     "  --max-lean DEG        fail if the pelvis or torso z axis tilts more than DEG from vertical (default 60)\n"
+     "  --ground-tol M        fail if the robot penetrates the floor deeper than M m (default 0.02)\n"
+     "  --self-tol M          fail if two robot links interpenetrate deeper than M m (default 0.01)\n"
+     "  --limit-tol RAD       fail if a joint is more than RAD beyond its URDF limit (default 0.02)\n"},
+    {"render", pamor::cli::cmd_render,
+     "pamor render --in M.csv --fps F --out sheet.png [--frames N] [--cols C] [--size WxH] [--camera AZ,EL,DIST] "
+     "[--overlay K.csv] [--overlay-offset DX,DY,DZ] [--title TEXT]",
+     "offscreen contact sheet of a clip (MuJoCo plugin; EGL or OSMesa, no display needed)",
+     "  --in M.csv --fps F          the clip\n"
+     "  --out sheet.png             the PNG (written atomically)\n"
+     "  --frames N                  tiles, evenly spaced from the first to the last frame (default 8)\n"
+     "  --cols C                    tiles per row (default min(N, 4))\n"
+     "  --size WxH                  pixels per tile (default 320x400)\n"
+     "  --camera AZ,EL,DIST         fixed azimuth and elevation (deg) and distance (m) of the camera, which\n"
+     "                              tracks the pelvis (default 150,-15,3)\n"
+     "  --overlay K.csv             keypoints as 'pamor fk' writes them (header, 42 columns, one row per clip\n"
+     "                              frame), drawn as a stick figure\n"
+     "  --overlay-offset DX,DY,DZ   added to the stick figure (default 0,1,0: 1 m to the robot's left; 0,0,0\n"
+     "                              draws it on the robot)\n"
+     "  --title TEXT                a line of text at the bottom of the first tile (clipped to its width)\n"
+     "  --model scene.xml           the G1 MuJoCo scene (default: the shipped assets/g1/mjcf/scene.xml)\n"},
     {"bench", pamor::cli::cmd_bench,
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
      "time whole primitives on random weights against the read-bandwidth floor measured in the same run",
