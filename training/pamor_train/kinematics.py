@@ -117,6 +117,50 @@ def axis_angle_matrix(axis: torch.Tensor, angle: torch.Tensor) -> torch.Tensor:
     return torch.stack(rows, dim=-1).reshape(*angle.shape, 3, 3)
 
 
+# The sole of each *_ankle_roll_link: the centres of its four collision spheres (radius 0.005 m),
+# as in the URDF and the MuJoCo model (and include/pamor/retarget/ik.hpp).
+SOLE_POINTS = ((-0.05, 0.025, -0.03), (-0.05, -0.025, -0.03), (0.12, 0.03, -0.03), (0.12, -0.03, -0.03))
+SOLE_RADIUS = 0.005
+
+
+def lowest_sole_point(root_pos, root_rot, q, urdf_path: str = DEFAULT_URDF):
+    """World z of the lowest point of either sole (sphere bottoms), [...]: the ground contact height."""
+    as_numpy = isinstance(q, np.ndarray)
+    if as_numpy:
+        root_pos, root_rot, q = (torch.as_tensor(np.asarray(a, dtype=np.float64)) for a in (root_pos, root_rot, q))
+    if root_rot.shape[-1] == 4:
+        root_rot = quat_xyzw_to_matrix(root_rot)
+    R, p = link_frames(root_pos, root_rot, q, urdf_path)
+    joints = load_joints(urdf_path)
+    index = {j.child: i for i, j in enumerate(joints)}
+    c = torch.as_tensor(SOLE_POINTS, dtype=q.dtype, device=q.device)  # [4, 3]
+    zs = []
+    for link in ("left_ankle_roll_link", "right_ankle_roll_link"):
+        i = index[link]
+        pts = p[i][..., None, :] + (R[i][..., None, :, :] @ c[..., None])[..., 0]
+        zs.append(pts[..., 2].amin(dim=-1))
+    out = torch.minimum(zs[0], zs[1]) - SOLE_RADIUS
+    return out.numpy() if as_numpy else out
+
+
+def link_frames(root_pos, root_rot, q, urdf_path: str = DEFAULT_URDF):
+    """World rotation and origin of every joint's child link: lists R [..., 3, 3], p [..., 3] in joint order."""
+    dtype, dev = q.dtype, q.device
+    joints = load_joints(urdf_path)
+    R_world: List[torch.Tensor] = []
+    p_world: List[torch.Tensor] = []
+    for i, j in enumerate(joints):
+        R_parent = root_rot if j.parent < 0 else R_world[j.parent]
+        p_parent = root_pos if j.parent < 0 else p_world[j.parent]
+        R0 = torch.as_tensor(_rpy_matrix(*j.rpy), dtype=dtype, device=dev)
+        p0 = torch.as_tensor(j.xyz, dtype=dtype, device=dev)
+        axis = torch.as_tensor(j.axis, dtype=dtype, device=dev)
+        axis = axis / axis.norm()
+        p_world.append(p_parent + (R_parent @ p0[:, None])[..., 0])
+        R_world.append(R_parent @ R0 @ axis_angle_matrix(axis, q[..., i]))
+    return R_world, p_world
+
+
 def keypoints(root_pos, root_rot, q, urdf_path: str = DEFAULT_URDF):
     """root_pos [..., 3], root_rot [..., 3, 3] (or [..., 4] quaternion x y z w), q [..., 29]
     -> keypoints [..., 14, 3]. Numpy in -> numpy out (float64)."""

@@ -97,6 +97,33 @@ class MotionTest(unittest.TestCase):
         np.testing.assert_allclose(mo.yaw(q), [0.2, 0.6, 1.0], atol=1e-12)
 
 
+class GroundTest(unittest.TestCase):
+    def test_lowest_sole_point_by_hand(self):
+        from pamor_train.kinematics import lowest_sole_point
+        # Zero pose, pelvis at 0.793 m: the ankle-roll origin is at 0.0361 m (reference sheet, 4
+        # decimals); the sole spheres' centres sit 0.03 m below it with radius 0.005 m.
+        z = lowest_sole_point(np.array([0, 0, 0.793]), np.array([0, 0, 0, 1.0]), np.zeros(29))
+        self.assertAlmostEqual(float(z), 0.0361 - 0.03 - 0.005, delta=1e-4)
+        # Pitching the left ankle toes-down by 0.3 rad puts its toe spheres lower.
+        q = np.zeros(29)
+        q[4] = 0.3
+        self.assertLess(float(lowest_sole_point(np.array([0, 0, 0.793]), np.array([0, 0, 0, 1.0]), q)), float(z) - 0.02)
+
+    def test_lift_out_of_ground(self):
+        from pamor_train.kinematics import lowest_sole_point
+        m = np.zeros((12, 36))
+        m[:, 2] = 0.7925
+        m[:, 6] = 1.0
+        m[5:8, 7 + 4] = 0.4   # left ankle pitched: toes into the floor on frames 5..7
+        depth = -lowest_sole_point(m[:, 0:3], m[:, 3:7], m[:, 7:])
+        self.assertGreater(depth[6], 0.03)
+        out = mo.lift_out_of_ground(m, lowest_sole_point)
+        self.assertGreaterEqual(float(lowest_sole_point(out[:, 0:3], out[:, 3:7], out[:, 7:]).min()), -1e-12)
+        np.testing.assert_array_equal(out[:, 3:], m[:, 3:])          # only the height moved
+        np.testing.assert_array_equal(out[[0, 11], 2], m[[0, 11], 2])  # beyond the kernel: untouched
+        self.assertLessEqual(np.abs(np.diff(out[:, 2])).max(), depth.max() / 4 + 1e-12)  # spread, not a jump
+
+
 class WindowLabelTest(unittest.TestCase):
     def test_mean_over_future_frames(self):
         rng = np.random.default_rng(5)

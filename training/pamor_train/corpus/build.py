@@ -16,7 +16,7 @@ from . import motion as mo
 from . import report as report_mod
 from . import sources, split, store
 from .tools import Pamor, ToolError
-from ..kinematics import JOINT_ORDER
+from ..kinematics import JOINT_ORDER, lowest_sole_point
 
 FPS = 20.0
 MIN_SEGMENT = store.WINDOW          # one whole window
@@ -159,7 +159,7 @@ def make_chains(segs: List[dict], n: int, num_classes: int, seed: int, work: str
         for _ in range(3):
             cls = classes[int(rng.integers(len(classes)))]
             parts.append(by_class[cls][int(rng.integers(len(by_class[cls])))])
-        m, ranges = mo.chain([mo.read_csv(p["path"]) for p in parts], TRANSITION)
+        m, ranges = mo.chain([mo.read_csv(p["path"]) for p in parts], TRANSITION, lowest_sole_point)
         cid = f"chain_{tag}_{k:05d}"
         path = os.path.join(chain_dir, cid + ".csv")
         mo.write_csv(path, m)

@@ -93,15 +93,35 @@ def transition(a_last: np.ndarray, b_first: np.ndarray, frames: int) -> np.ndarr
     return out
 
 
-def chain(segments: List[np.ndarray], transition_frames: int):
+def lift_out_of_ground(frames: np.ndarray, lowest_sole) -> np.ndarray:
+    """Raises in-between frames whose soles would go below z = 0 (interpolating joint angles between
+    two grounded poses can dip a foot), by a lift that is smooth over neighbouring frames (a
+    triangular kernel of half-width 3) and at least the depth on every frame."""
+    depth = np.maximum(0.0, -np.asarray(lowest_sole(frames[:, 0:3], frames[:, 3:7], frames[:, 7:])))
+    if not np.any(depth > 0):
+        return frames
+    n, k = len(frames), 3
+    lift = np.zeros(n)
+    for i in np.nonzero(depth)[0]:
+        for j in range(max(0, i - k), min(n, i + k + 1)):
+            lift[j] = max(lift[j], depth[i] * (1.0 - abs(i - j) / (k + 1)))
+    out = frames.copy()
+    out[:, 2] += lift
+    return out
+
+
+def chain(segments: List[np.ndarray], transition_frames: int, lowest_sole=None):
     """Segments joined end to start, each re-rooted onto the previous one's last frame, with
-    transitions between. Returns the motion and each segment's [start, end) frame range in it."""
+    transitions between (lifted out of the ground when `lowest_sole(root_pos, root_quat, q)` is
+    given). Returns the motion and each segment's [start, end) frame range in it."""
     parts, ranges, n = [], [], 0
     prev = None
     for seg in segments:
         if prev is not None:
             seg = reroot(seg, prev[-1, 0:2], float(yaw(prev[-1, 3:7])))
             tr = transition(prev[-1], seg[0], transition_frames)
+            if lowest_sole is not None:
+                tr = lift_out_of_ground(tr, lowest_sole)
             parts.append(tr)
             n += len(tr)
         ranges.append((n, n + len(seg)))

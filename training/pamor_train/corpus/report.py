@@ -26,21 +26,37 @@ def _spearman(x, y) -> float:
 
 
 def style_table(records: List[dict], windows: np.ndarray, window_va: np.ndarray, expected: Dict) -> List[dict]:
-    """Per (dataset, style): the labels of non-overlapping windows (stride 8) of its segments."""
+    """Per (dataset, style): the labels of non-overlapping windows (stride 8) of its segments, and
+    the style's offset within action: each clip's mean label minus the mean over its (dataset,
+    action)'s clips of every style, averaged over the style's clips. The offset is what the style
+    adds; the plain mean also carries which actions the style's surviving clips happen to be."""
     per = defaultdict(list)
-    clips = defaultdict(set)
+    clip_labels = defaultdict(list)
+    clip_key = {}
     for (seq, start), lab in zip(windows, window_va):
         r = records[seq]
         if r["kind"] != "segment" or not r["source"].startswith("bandai") or start % 8:
             continue
         per[(r["source"], r["style"])].append(lab)
-        clips[(r["source"], r["style"])].add(r["clip"])
+        clip_labels[r["clip"]].append(lab)
+        clip_key[r["clip"]] = (r["source"], r["action_name"], r["style"])
+    clip_mean = {c: np.mean(v, axis=0) for c, v in clip_labels.items()}
+    by_action = defaultdict(list)
+    for c, (src, act, _) in clip_key.items():
+        by_action[(src, act)].append(clip_mean[c])
+    action_mean = {k: np.mean(v, axis=0) for k, v in by_action.items()}
+    offsets = defaultdict(list)
+    for c, (src, act, style) in clip_key.items():
+        offsets[(src, style)].append(clip_mean[c] - action_mean[(src, act)])
     rows = []
     for (src, style), labs in sorted(per.items()):
         labs = np.asarray(labs)
-        rows.append({"source": src, "style": style, "clips": len(clips[(src, style)]), "windows": len(labs),
+        off = np.asarray(offsets[(src, style)])
+        rows.append({"source": src, "style": style, "clips": len(off), "windows": len(labs),
                      "v_mean": float(labs[:, 0].mean()), "v_std": float(labs[:, 0].std()),
                      "a_mean": float(labs[:, 1].mean()), "a_std": float(labs[:, 1].std()),
+                     "v_offset": float(off[:, 0].mean()), "a_offset": float(off[:, 1].mean()),
+                     "v_offset_sem": float(off[:, 0].std() / np.sqrt(len(off))), "a_offset_sem": float(off[:, 1].std() / np.sqrt(len(off))),
                      "expected": expected.get(style)})
     return rows
 
@@ -62,10 +78,11 @@ def build_report(records, va_all, window_va, windows, actions, drops, retarget_r
         "segments_by_action": dict(Counter(r["action_name"] for r in seg)),
         "segments_by_source": dict(Counter(r["source"] for r in seg)),
     }
+    # Counted by check (the text before the first ':'); the full reasons stay in dropped_items.
     drop_summary = defaultdict(Counter)
     for k, d in drops.items():
         for reason in d["reasons"] or ["unspecified"]:
-            drop_summary[d["stage"]][reason] += 1
+            drop_summary[d["stage"]][reason.split(":")[0].strip()] += 1
     quality = {}
     if retarget_reports:
         leaves = defaultdict(list)
@@ -80,8 +97,10 @@ def build_report(records, va_all, window_va, windows, actions, drops, retarget_r
     agreement = {}
     if len(with_exp) >= 3:
         agreement = {"styles": len(with_exp),
-                     "spearman_v": _spearman([r["expected"][0] for r in with_exp], [r["v_mean"] for r in with_exp]),
-                     "spearman_a": _spearman([r["expected"][1] for r in with_exp], [r["a_mean"] for r in with_exp])}
+                     "spearman_v_mean": _spearman([r["expected"][0] for r in with_exp], [r["v_mean"] for r in with_exp]),
+                     "spearman_a_mean": _spearman([r["expected"][1] for r in with_exp], [r["a_mean"] for r in with_exp]),
+                     "spearman_v_offset": _spearman([r["expected"][0] for r in with_exp], [r["v_offset"] for r in with_exp]),
+                     "spearman_a_offset": _spearman([r["expected"][1] for r in with_exp], [r["a_offset"] for r in with_exp])}
     return {"counts": counts, "dropped": {k: dict(v) for k, v in drop_summary.items()},
             "dropped_items": drops, "retarget_quality": quality, "styles": styles,
             "style_agreement_with_expected": agreement}
