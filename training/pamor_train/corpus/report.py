@@ -107,37 +107,91 @@ def build_report(records, va_all, window_va, windows, actions, drops, retarget_r
 
 
 def style_figure(report: dict, path: str) -> None:
-    """The valence-arousal plane: each Bandai style's mean (± 1 std) and, where one is proposed, its
-    expected position joined to it."""
+    """The valence-arousal plane, two panels: each Bandai style's mean label (± 1 std over its
+    400 ms windows), and its offset within action (± 1 standard error over its clips), with the
+    expected circumplex position where one is proposed."""
+    import os
+
     import matplotlib
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
-    fig, ax = plt.subplots(figsize=(7.5, 7))
+    fig, axes = plt.subplots(1, 2, figsize=(13, 6.4))
     colours = {"bandai-1": "tab:blue", "bandai-2": "tab:orange"}
-    for r in report["styles"]:
-        c = colours.get(r["source"], "k")
-        ax.errorbar(r["v_mean"], r["a_mean"], xerr=r["v_std"], yerr=r["a_std"], fmt="o", color=c, alpha=0.8,
-                    elinewidth=0.8, capsize=2)
-        ax.annotate(r["style"], (r["v_mean"], r["a_mean"]), textcoords="offset points", xytext=(4, 4), fontsize=8, color=c)
-        if r["expected"] is not None:
-            ex, ey = r["expected"]
-            ax.plot([ex], [ey], marker="x", color=c, alpha=0.6)
-            ax.plot([ex, r["v_mean"]], [ey, r["a_mean"]], color=c, alpha=0.3, lw=0.8, ls="--")
-    for src, c in colours.items():
-        ax.plot([], [], "o", color=c, label=f"{src}: measured mean ± std")
-    ax.plot([], [], "x", color="gray", label="expected (motion-data.md 1.10)")
-    ax.axhline(0, color="gray", lw=0.5)
-    ax.axvline(0, color="gray", lw=0.5)
-    ax.set_xlim(-1.05, 1.05)
-    ax.set_ylim(-1.05, 1.05)
-    ax.set_xlabel("valence (measured)")
-    ax.set_ylabel("arousal (measured)")
-    ax.set_title("Bandai styles on the G1: measured valence-arousal per 400 ms window")
-    ax.legend(loc="lower left", fontsize=8)
-    ax.set_aspect("equal")
+    panels = (("v_mean", "a_mean", "v_std", "a_std", "measured mean ± std (windows)", 1.05),
+              ("v_offset", "a_offset", "v_offset_sem", "a_offset_sem", "offset within action ± s.e. (clips)", 1.05))
+    for ax, (vk, ak, vs, as_, title, lim) in zip(axes, panels):
+        for r in report["styles"]:
+            c = colours.get(r["source"], "k")
+            ax.errorbar(r[vk], r[ak], xerr=r[vs], yerr=r[as_], fmt="o", color=c, alpha=0.85, elinewidth=0.8, capsize=2)
+            ax.annotate(r["style"], (r[vk], r[ak]), textcoords="offset points", xytext=(4, 4), fontsize=7.5, color=c)
+            if r["expected"] is not None:
+                ex, ey = r["expected"]
+                ax.plot([ex], [ey], marker="x", color=c, alpha=0.5)
+                ax.plot([ex, r[vk]], [ey, r[ak]], color=c, alpha=0.25, lw=0.8, ls="--")
+        for src, c in colours.items():
+            ax.plot([], [], "o", color=c, label=src)
+        ax.plot([], [], "x", color="gray", label="expected (motion-data.md 1.10)")
+        ax.axhline(0, color="gray", lw=0.5)
+        ax.axvline(0, color="gray", lw=0.5)
+        ax.set_xlim(-lim, lim)
+        ax.set_ylim(-lim, lim)
+        ax.set_aspect("equal")
+        ax.set_xlabel("valence")
+        ax.set_ylabel("arousal")
+        ax.set_title(title, fontsize=10)
+        ax.legend(loc="lower left", fontsize=7.5)
+    ag = report.get("style_agreement_with_expected") or {}
+    if ag:
+        fig.suptitle("Bandai styles retargeted to the G1, labelled by the closed-form measure — rank agreement with the "
+                     f"expected positions (offsets): valence ρ = {ag['spearman_v_offset']:+.2f}, arousal ρ = {ag['spearman_a_offset']:+.2f}",
+                     fontsize=10)
     fig.tight_layout()
     tmp = path + ".partial.png"
-    fig.savefig(tmp, dpi=110)
+    fig.savefig(tmp, dpi=90)
     plt.close(fig)
-    import os
     os.replace(tmp, path)
+
+
+def markdown(report: dict, manifest: dict) -> str:
+    """The report's tables as Markdown (docs/corpus.md is written from this)."""
+    c = report["counts"]
+    out = ["| | segments | chains | frames (20 Hz) |", "|---|---|---|---|"]
+    for side in ("train", "held_out"):
+        b = c["by_split"][side]
+        out.append(f"| {side.replace('_', '-')} | {b['segments']} | {b['chains']} | {b['frames']:,} |")
+    out.append(f"| **all** | **{c['segments']}** | **{c['chains']}** | **{c['frames']:,}** ({c['hours_at_20hz']:.2f} h; {c['windows']:,} windows) |")
+    files = manifest.get("files", {})
+    out += ["", f"Sizes: {', '.join(f'`{k}` {v / 1e6:.1f} MB' for k, v in files.items() if v > 1e6)}; "
+            f"{sum(files.values()) / 1e6:.0f} MB in all. Built in {manifest['built']['seconds']:.0f} s "
+            f"(retargeting {manifest['built']['retarget_seconds']:.0f} s), {manifest['built']['threads']} threads.", ""]
+    out += ["| action | segments |", "|---|---|"]
+    out += [f"| {k} | {v} |" for k, v in sorted(c["segments_by_action"].items(), key=lambda kv: -kv[1])]
+    out += ["", "| stage | check | dropped |", "|---|---|---|"]
+    for stage, checks in report["dropped"].items():
+        for check, n in sorted(checks.items(), key=lambda kv: -kv[1]):
+            out.append(f"| {stage} | {check} | {n} |")
+    out += ["", "| dataset | style | clips | windows | valence mean ± std | arousal mean ± std | valence offset | arousal offset | expected (V, A) |",
+            "|---|---|---|---|---|---|---|---|---|"]
+    for r in report["styles"]:
+        exp = "—" if r["expected"] is None else f"{r['expected'][0]:+.1f}, {r['expected'][1]:+.1f}"
+        out.append(f"| {r['source']} | {r['style']} | {r['clips']} | {r['windows']} | {r['v_mean']:+.2f} ± {r['v_std']:.2f} | "
+                   f"{r['a_mean']:+.2f} ± {r['a_std']:.2f} | {r['v_offset']:+.2f} ± {r['v_offset_sem']:.2f} | "
+                   f"{r['a_offset']:+.2f} ± {r['a_offset_sem']:.2f} | {exp} |")
+    ag = report.get("style_agreement_with_expected") or {}
+    if ag:
+        out += ["", f"Rank agreement (Spearman ρ) of the {ag['styles']} styles with an expected position: offsets within action "
+                f"valence {ag['spearman_v_offset']:+.2f}, arousal {ag['spearman_a_offset']:+.2f}; plain means valence "
+                f"{ag['spearman_v_mean']:+.2f}, arousal {ag['spearman_a_mean']:+.2f}."]
+    return "\n".join(out) + "\n"
+
+
+if __name__ == "__main__":
+    import json
+    import os
+    import sys
+    root = sys.argv[1]
+    with open(os.path.join(root, "report.json")) as f:
+        rep = json.load(f)
+    with open(os.path.join(root, "manifest.json")) as f:
+        man = json.load(f)
+    print(markdown(rep, man))
