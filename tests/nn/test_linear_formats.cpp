@@ -1,14 +1,24 @@
 // The Linear kernel in its three weight formats against a plain double-precision loop over the
 // same (rounded) weights: the bf16 and int8 files written by make_golden.py, and random matrices at
 // the paper's sizes (every row count the model uses, inputs with and without a scalar tail).
+//
+// Both kernels are checked on every build: the portable one (linear_forward_portable) against the
+// weights exactly, and what linear_forward runs, which on a target with AVX512-BF16 / VNNI rounds
+// the inputs to bf16 or quantises them to int8 (linear_kernel_avx512.hpp): against the same loop
+// over inputs rounded / quantised by the rule that header documents, re-implemented here in
+// scalar code, and, loosely, against the unrounded inputs.
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <chrono>
-#include <thread>
+#include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
+#include <limits>
 #include <random>
+#include <thread>
+#include <utility>
 #include <vector>
 
 #include "golden.hpp"
@@ -49,6 +59,62 @@ std::vector<double> reference(const nn::LinearWeights& w, const float* x, std::s
   return y;
 }
 
+/// fp32 -> bf16, round to nearest even (what vcvtneps2bf16 does for normal numbers).
+std::uint16_t round_to_bf16(float v) {
+  std::uint32_t bits;
+  std::memcpy(&bits, &v, 4);
+  bits += 0x7FFFu + ((bits >> 16) & 1u);
+  return std::uint16_t(bits >> 16);
+}
+
+/// The inputs as the ISA kernel for format f multiplies them (linear_kernel_avx512.hpp's rule),
+/// as values: bf16-rounded, or q[r][i] * s[r] for int8 (symmetric per-row quantisation).
+std::vector<double> isa_inputs(nn::WeightFormat f, const float* x, std::size_t rows, std::size_t in) {
+  std::vector<double> v(rows * in);
+  for (std::size_t r = 0; r < rows; ++r) {
+    const float* row = x + r * in;
+    if (f == nn::WeightFormat::bf16) {
+      for (std::size_t i = 0; i < in; ++i) v[r * in + i] = bf16_value(round_to_bf16(row[i]));
+    } else if (f == nn::WeightFormat::i8) {
+      float amax = 0.0f;
+      bool finite = true;
+      for (std::size_t i = 0; i < in; ++i) {
+        finite = finite && std::isfinite(row[i]);
+        amax = std::max(amax, std::abs(row[i]));
+      }
+      const float inv = amax > 0.0f ? 127.0f / amax : 0.0f;
+      const double scale = !finite ? std::numeric_limits<double>::quiet_NaN() : double(amax / 127.0f);
+      for (std::size_t i = 0; i < in; ++i) {
+        const float t = row[i] * inv;  // fp32, then round half to even
+        v[r * in + i] = double(std::clamp(std::nearbyint(t), -127.0f, 127.0f)) * scale;
+      }
+    } else {
+      for (std::size_t i = 0; i < in; ++i) v[r * in + i] = double(row[i]);
+    }
+  }
+  return v;
+}
+
+/// What linear_forward must give: the reference over the inputs its kernel really multiplies.
+std::vector<double> kernel_reference(const nn::LinearWeights& w, const float* x, std::size_t rows, std::size_t in, std::size_t out) {
+  if (!nn::linear_uses_isa_kernel(w.format)) return reference(w, x, rows, in, out);
+  const std::vector<double> xv = isa_inputs(w.format, x, rows, in);
+  std::vector<double> y(rows * out);
+  for (std::size_t r = 0; r < rows; ++r)
+    for (std::size_t o = 0; o < out; ++o) {
+      double s = 0.0;
+      for (std::size_t i = 0; i < in; ++i) s += weight_value(w, in, o, i) * xv[r * in + i];
+      y[r * out + o] = s + (w.bias ? double(w.bias[o]) : 0.0);
+    }
+  return y;
+}
+
+bool all_finite(const std::vector<float>& v) {
+  for (float f : v)
+    if (!std::isfinite(f)) return false;
+  return true;
+}
+
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 void check_golden_formats(const pamor::io::SafeTensors& f, const std::string& tag) {
   nn::FixedMatrix<Rows, In> x;
@@ -60,8 +126,10 @@ void check_golden_formats(const pamor::io::SafeTensors& f, const std::string& ta
     ASSERT_EQ(w.format, std::string(format) == "bf16" ? nn::WeightFormat::bf16 : nn::WeightFormat::i8);
     const nn::Linear<In, Out> linear(w);
     linear(x, y);
-    const auto want = reference(w, x.data(), Rows, In, Out);
-    EXPECT_LE(relative_error(y.data(), want.data(), y.kSize), 1e-5) << tag << " " << format;
+    EXPECT_LE(relative_error(y.data(), kernel_reference(w, x.data(), Rows, In, Out).data(), y.kSize), 1e-5) << tag << " " << format;
+    nn::FixedMatrix<Rows, Out> portable;
+    nn::linear_forward_portable<Rows, In, Out>(w, x.data(), portable.data());
+    EXPECT_LE(relative_error(portable.data(), reference(w, x.data(), Rows, In, Out).data(), y.kSize), 1e-5) << tag << " " << format;
     // The rounded weights really are what was used: torch's fp32 result is measurably different.
     if (In > 1) {
       EXPECT_GT(relative_error(y.data(), torch_fp32, y.kSize), 1e-4) << tag << " " << format;
@@ -124,12 +192,32 @@ template <std::size_t Rows, std::size_t In, std::size_t Out> void check_random(s
   for (float& v : x) v = normal(gen);
   for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
     const auto w = lin.view(format);
+    const auto exact = reference(w, x.data(), Rows, In, Out);
+    // The portable kernel: the stored weights times the inputs as they are.
+    std::fill(y.begin(), y.end(), 0.0f);
+    nn::linear_forward_portable<Rows, In, Out>(w, x.data(), y.data());
+    EXPECT_TRUE(all_finite(y));
+    EXPECT_LE(relative_error(y.data(), exact.data(), y.size()), 1e-5)
+        << "portable " << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
+    // What a Linear runs (the ISA kernel where there is one).
     std::fill(y.begin(), y.end(), 0.0f);
     nn::Linear<In, Out>(w).template forward<Rows>(x.data(), y.data());
-    const auto want = reference(w, x.data(), Rows, In, Out);
-    EXPECT_LE(relative_error(y.data(), want.data(), y.size()), 1e-5)
+    EXPECT_TRUE(all_finite(y));
+    EXPECT_LE(relative_error(y.data(), kernel_reference(w, x.data(), Rows, In, Out).data(), y.size()), 1e-5)
         << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
+    if (nn::linear_uses_isa_kernel(format) && In > 1) {
+      // Rounding the inputs costs a little and only a little: 8-bit mantissas (bf16) or 127 levels
+      // per row (int8), over In products of unit-scale random numbers. A kernel that skipped the
+      // rounding would pass the check above only by luck, so require it to be visible, too.
+      const double e = relative_error(y.data(), exact.data(), y.size());
+      EXPECT_LE(e, format == nn::WeightFormat::bf16 ? 1e-2 : 4e-2) << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
+      EXPECT_GT(e, 1e-6) << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
+    }
   }
+}
+
+template <std::size_t In, std::size_t Out, std::size_t... Rows> void check_row_counts(std::index_sequence<Rows...>) {
+  (check_random<Rows + 1, In, Out>(std::uint32_t(100 + Rows)), ...);
 }
 
 TEST(LinearFormats, PaperSizesAllRowCounts) {
@@ -143,6 +231,46 @@ TEST(LinearFormats, PaperSizesAllRowCounts) {
   check_random<77, 96, 40>(8);     // a CLIP-length sequence: several row groups
   check_random<8, 512, 69>(9);     // the decoder's head: an odd output count (a lone last weight row)
   check_random<3, 7, 1>(10);       // a single output, an input shorter than one vector
+}
+
+// Every row count a block can have (1..10, and 11 = two blocks), with inputs that end in a partial
+// vector in every format (131 = 2 x 64 + 3 bytes, 4 x 32 + 3 bf16, 8 x 16 + 3 floats) and an odd
+// number of outputs (a lone last weight row), and at whole vectors.
+TEST(LinearFormats, RowCountsOneToElevenWithTails) {
+  check_row_counts<131, 37>(std::make_index_sequence<11>{});
+  check_row_counts<64, 18>(std::make_index_sequence<11>{});
+  check_random<5, 33, 3>(20);   // one full bf16 / fp32 vector and a 1-element tail
+  check_random<12, 63, 5>(21);  // 12 rows: blocks of 6 + 6; an input one byte short of a vector
+}
+
+// The int8 kernel's input quantisation at its edges: a row of zeros gives the bias, a row with an
+// inf or NaN gives NaN (not a silently wrong number), the other rows are unaffected.
+TEST(LinearFormats, Int8InputQuantisationEdges) {
+  constexpr std::size_t kIn = 70, kOut = 9, kRows = 4;
+  const RandomLinear lin(kIn, kOut, 30);
+  std::vector<float> x(kRows * kIn), y(kRows * kOut);
+  std::mt19937 gen(31);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (float& v : x) v = normal(gen);
+  std::fill(x.begin(), x.begin() + kIn, 0.0f);                  // row 0: zeros
+  x[1 * kIn + 69] = std::numeric_limits<float>::infinity();     // row 1: an inf in the tail
+  x[2 * kIn + 5] = std::numeric_limits<float>::quiet_NaN();     // row 2: a NaN
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+    const auto w = lin.view(format);
+    nn::Linear<kIn, kOut>(w).forward<kRows>(x.data(), y.data());
+    for (std::size_t o = 0; o < kOut; ++o) {
+      EXPECT_FLOAT_EQ(y[o], lin.bias[o]) << nn::weight_format_name(format);
+      EXPECT_TRUE(std::isnan(y[2 * kOut + o])) << nn::weight_format_name(format);
+      EXPECT_TRUE(std::isfinite(y[3 * kOut + o])) << nn::weight_format_name(format);
+    }
+    if (format == nn::WeightFormat::i8) {
+      for (std::size_t o = 0; o < kOut; ++o) EXPECT_FALSE(std::isfinite(y[kOut + o]));
+    }
+  }
+  // The last row is unaffected by its neighbours.
+  const auto w = lin.view(nn::WeightFormat::i8);
+  const auto want = kernel_reference(w, x.data() + 3 * kIn, 1, kIn, kOut);
+  EXPECT_LE(relative_error(y.data() + 3 * kOut, want.data(), kOut), 1e-5);
 }
 
 // Output rows split over a pool give exactly the single-thread bits (each output element is still
@@ -162,6 +290,12 @@ template <std::size_t Rows, std::size_t In, std::size_t Out> void check_threads_
       EXPECT_EQ(std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(float)), 0)
           << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format) << " on " << pool.threads() << " threads";
     }
+    // The portable kernel splits the same way.
+    nn::linear_forward_portable<Rows, In, Out>(w, x.data(), serial.data());
+    std::fill(parallel.begin(), parallel.end(), -1.0f);
+    nn::linear_forward_portable<Rows, In, Out>(w, x.data(), parallel.data(), &pool);
+    EXPECT_EQ(std::memcmp(serial.data(), parallel.data(), serial.size() * sizeof(float)), 0)
+        << "portable " << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format) << " on " << pool.threads() << " threads";
   }
 }
 
@@ -206,6 +340,20 @@ TEST(ThreadPool, FirstJobRightAfterConstruction) {
     pool.run(8, task, &hits);
   }
   EXPECT_EQ(hits.load(), 200 * 8);
+}
+
+// Which kernels this build runs (printed, so a log shows whether the ISA paths were tested). The
+// native build on an AVX512-BF16 / VNNI machine must use them: -march=native there defines the macros.
+TEST(LinearFormats, IsaKernelsInUse) {
+  std::printf("bf16: %s kernel, int8: %s kernel\n", nn::linear_uses_isa_kernel(nn::WeightFormat::bf16) ? "AVX512-BF16" : "portable",
+              nn::linear_uses_isa_kernel(nn::WeightFormat::i8) ? "AVX512-VNNI" : "portable");
+  EXPECT_FALSE(nn::linear_uses_isa_kernel(nn::WeightFormat::f32));
+#if defined(__AVX512VNNI__) && defined(__AVX512BW__)
+  EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::i8));
+#endif
+#if defined(__AVX512BF16__) && defined(__AVX512BW__)
+  EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::bf16));
+#endif
 }
 
 TEST(LinearFormats, ConstructionChecksThePointersItNeeds) {

@@ -32,6 +32,10 @@
 #include <cstring>
 #include <type_traits>
 
+#include "pamor/nn/lane_sums_avx512.hpp"
+#include "pamor/nn/linear_kernel_avx512.hpp"
+#include "pamor/nn/linear_split.hpp"
+#include "pamor/nn/linear_weights.hpp"
 #include "pamor/nn/simd.hpp"
 #include "pamor/nn/thread_pool.hpp"
 
@@ -42,25 +46,6 @@
 
 PAMOR_SIMD_BEGIN
 namespace pamor::nn {
-
-enum class WeightFormat : std::uint8_t { f32, bf16, i8 };
-
-inline const char* weight_format_name(WeightFormat f) noexcept {
-  switch (f) {
-    case WeightFormat::f32: return "f32";
-    case WeightFormat::bf16: return "bf16";
-    case WeightFormat::i8: return "i8";
-  }
-  return "?";
-}
-
-/// A Linear layer's parameters as views into loaded memory (nothing is owned or copied).
-struct LinearWeights {
-  WeightFormat format = WeightFormat::f32;
-  const void* weight = nullptr;       ///< [out, in] row-major: float, uint16_t (bf16 bits) or int8_t
-  const float* row_scale = nullptr;   ///< [out], i8 only
-  const float* bias = nullptr;        ///< [out], or nullptr for no bias
-};
 
 namespace simd {
 
@@ -179,6 +164,27 @@ inline void accumulate_phase(const typename Format::Raw* raw, const float* xs, s
   if constexpr (P + 1 < Format::kPerLane) accumulate_phase<Format, P + 1, O, R, In>(raw, xs, c, acc);
 }
 
+/// out[o][r] = the sum of acc[o][r]'s lanes. On AVX-512 all accumulators share one transpose-and-add
+/// tree (lane_sums_avx512.hpp); elsewhere one hadd each (xsimd 8.1's haddp, all at once, mixes up
+/// lanes on AVX-512, so it is not used).
+template <std::size_t O, std::size_t R>
+inline void sum_accumulators(const Batch (&acc)[O][R], float (&out)[kOutBlock][kRowBlock]) noexcept {
+#if defined(PAMOR_NN_AVX512)
+  if constexpr (sizeof(typename Batch::register_type) == sizeof(__m512) && std::is_same_v<typename Batch::value_type, float>) {
+    __m512 v[O * R];
+    float sums[O * R];
+    for (std::size_t o = 0; o < O; ++o)
+      for (std::size_t r = 0; r < R; ++r) v[o * R + r] = static_cast<__m512>(acc[o][r]);
+    avx512::lane_sums<avx512::F32Lanes>(v, sums);
+    for (std::size_t o = 0; o < O; ++o)
+      for (std::size_t r = 0; r < R; ++r) out[o][r] = sums[o * R + r];
+    return;
+  }
+#endif
+  for (std::size_t o = 0; o < O; ++o)
+    for (std::size_t r = 0; r < R; ++r) out[o][r] = xsimd::hadd(acc[o][r]);
+}
+
 /// out[o][r] = <weight row o, input row r> for O consecutive weight rows and R rows of prepared
 /// inputs (stride In): one pass over the weights, every vector of them used R times from registers.
 template <class Format, std::size_t O, std::size_t R, std::size_t In>
@@ -196,9 +202,7 @@ inline void dot_rows(const typename Format::Element* w, const float* xs, float (
     }
     accumulate_phase<Format, 0, O, R, In>(raw, xs, c, acc);
   }
-  // One hadd per accumulator: xsimd 8.1's haddp (all at once) mixes up lanes on AVX-512.
-  for (std::size_t o = 0; o < O; ++o)
-    for (std::size_t r = 0; r < R; ++r) out[o][r] = xsimd::hadd(acc[o][r]);
+  sum_accumulators(acc, out);
   for (std::size_t i = kFull; i < In; ++i)
     for (std::size_t o = 0; o < O; ++o) {
       const float wi = Format::scalar(w[o * In + i]);
@@ -249,41 +253,10 @@ inline void linear_group(const LinearWeights& lw, const float* xs, float* y, std
     for (std::size_t o = full_end; o < o_end; ++o) rows_against(std::integral_constant<std::size_t, 1>{}, o);
 }
 
-/// Below this many weight bytes a Linear runs on the calling thread alone: handing work over and
-/// waiting for it costs about a microsecond, a 128 KiB matrix takes ~10 us to stream.
-inline constexpr std::size_t kParallelMinBytes = 128 * 1024;
-
-/// One Linear group split into chunks of output rows over a pool; each thread streams its own
-/// rows of W, every output element is summed exactly as on one thread.
-template <class Format, std::size_t Rows, std::size_t In, std::size_t Out> struct ParallelGroup {
-  const LinearWeights* lw;
-  const float* xs;
-  float* y;
-  std::size_t chunk_rows;
-  static void task(void* self, std::size_t item) noexcept {
-    const auto& job = *static_cast<const ParallelGroup*>(self);
-    const std::size_t begin = item * job.chunk_rows;
-    const std::size_t end = std::min(Out, begin + job.chunk_rows);
-    linear_group<Format, Rows, In, Out>(*job.lw, job.xs, job.y, begin, end);
-  }
-};
-
 template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_group_on(const LinearWeights& lw, const float* xs, float* y, ThreadPool* pool) noexcept {
-  constexpr bool kWorthIt = In * Out * sizeof(typename Format::Element) >= kParallelMinBytes && Out >= 4 * kOutBlock;
-  if constexpr (kWorthIt) {
-    if (pool && pool->threads() > 1) {
-      // About four chunks per thread, so a thread that starts late is made up for by the others.
-      const std::size_t chunks = 4 * pool->threads();
-      const std::size_t rows = std::max<std::size_t>(kOutBlock, ((Out + chunks - 1) / chunks + kOutBlock - 1) / kOutBlock * kOutBlock);
-      ParallelGroup<Format, Rows, In, Out> job{&lw, xs, y, rows};
-      pool->run((Out + rows - 1) / rows, &ParallelGroup<Format, Rows, In, Out>::task, &job);
-      return;
-    }
-  } else {
-    (void)pool;
-  }
-  linear_group<Format, Rows, In, Out>(lw, xs, y);
+  auto rows = [&](std::size_t begin, std::size_t end) noexcept { linear_group<Format, Rows, In, Out>(lw, xs, y, begin, end); };
+  run_output_rows<In * Out * sizeof(typename Format::Element), Out, kOutBlock>(rows, pool);
 }
 
 template <class Format, std::size_t Rows, std::size_t In, std::size_t Out>
@@ -309,16 +282,45 @@ inline void linear_format(const LinearWeights& lw, const float* x, float* y, Thr
 
 }  // namespace simd
 
-/// y (Rows x Out) = x (Rows x In) * W^T + bias. x and y must not overlap. With a pool of more than
-/// one thread, a big enough W is split by output rows over it (bit-identical to one thread).
+/// Whether linear_forward multiplies weights of format f with an ISA-specific kernel
+/// (linear_kernel_avx512.hpp) rather than the portable one.
+inline constexpr bool linear_uses_isa_kernel(WeightFormat f) noexcept {
+#if defined(PAMOR_NN_VNNI512)
+  if (f == WeightFormat::i8) return true;
+#endif
+#if defined(PAMOR_NN_BF16DOT512)
+  if (f == WeightFormat::bf16) return true;
+#endif
+  (void)f;
+  return false;
+}
+
+/// The portable kernel (xsimd, fp32 arithmetic on widened weights) whatever the target: what
+/// linear_forward falls back to, callable on its own so tests cover it on every machine.
 template <std::size_t Rows, std::size_t In, std::size_t Out>
-inline void linear_forward(const LinearWeights& w, const float* x, float* y, ThreadPool* pool = nullptr) noexcept {
+inline void linear_forward_portable(const LinearWeights& w, const float* x, float* y, ThreadPool* pool = nullptr) noexcept {
   static_assert(Rows > 0 && In > 0 && Out > 0, "a Linear needs at least one row, input and output");
   switch (w.format) {
     case WeightFormat::f32: simd::linear_format<simd::F32Format, Rows, In, Out>(w, x, y, pool); break;
     case WeightFormat::bf16: simd::linear_format<simd::Bf16Format, Rows, In, Out>(w, x, y, pool); break;
     case WeightFormat::i8: simd::linear_format<simd::I8Format, Rows, In, Out>(w, x, y, pool); break;
   }
+}
+
+/// y (Rows x Out) = x (Rows x In) * W^T + bias. x and y must not overlap. With a pool of more than
+/// one thread, a big enough W is split by output rows over it (bit-identical to one thread).
+/// bf16 and int8 weights use the AVX-512 dot-product kernels where the target has them
+/// (linear_uses_isa_kernel), which round or quantise the inputs too.
+template <std::size_t Rows, std::size_t In, std::size_t Out>
+inline void linear_forward(const LinearWeights& w, const float* x, float* y, ThreadPool* pool = nullptr) noexcept {
+  static_assert(Rows > 0 && In > 0 && Out > 0, "a Linear needs at least one row, input and output");
+#if defined(PAMOR_NN_VNNI512)
+  if (w.format == WeightFormat::i8) return avx512::linear_i8<Rows, In, Out>(w, x, y, pool);
+#endif
+#if defined(PAMOR_NN_BF16DOT512)
+  if (w.format == WeightFormat::bf16) return avx512::linear_bf16<Rows, In, Out>(w, x, y, pool);
+#endif
+  linear_forward_portable<Rows, In, Out>(w, x, y, pool);
 }
 
 }  // namespace pamor::nn
