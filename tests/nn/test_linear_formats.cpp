@@ -241,6 +241,7 @@ TEST(LinearFormats, RowCountsOneToElevenWithTails) {
   check_row_counts<64, 18>(std::make_index_sequence<11>{});
   check_random<5, 33, 3>(20);   // one full bf16 / fp32 vector and a 1-element tail
   check_random<12, 63, 5>(21);  // 12 rows: blocks of 6 + 6; an input one byte short of a vector
+  check_random<77, 1024, 24>(22);  // more rows than the 64 KiB input buffer holds: groups, every kernel
 }
 
 // The int8 kernel's input quantisation at its edges: a row of zeros gives the bias, a row with an

@@ -48,7 +48,8 @@ const Command kCommands[] = {
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",
      "time whole primitives on random weights against the read-bandwidth floor measured in the same run",
      "  --preset      network size (default small)\n"
-     "  --precision   how the Linear weights are stored (default fp32); accumulation is always fp32\n"
+     "  --precision   how the Linear weights are stored (default fp32); with AVX512-BF16 / VNNI the inputs\n"
+     "                of bf16 / int8 Linears are rounded to bf16 / quantised to int8 per row as well\n"
      "  --primitives  timed primitives after 2 warm-up ones (default 20)\n"
      "  --json        one JSON object: preset, threads, precision, primitives, ms_per_primitive{min,median,max},\n"
      "                weight_bytes_per_primitive, read_bandwidth_gbs, floor_ms, ratio_to_floor, realtime_factor, baselines\n"

@@ -13,17 +13,22 @@
 //   bf16   the upper 16 bits of an fp32, widened by a 16-bit shift;
 //   i8     symmetric per-row quantisation: W[o][i] = row_scale[o] * q[o][i].
 //
-// Accumulation is always fp32. Narrow formats are widened without ISA-specific code: one 32-bit
-// lane holds 2 (bf16) or 4 (int8) consecutive weights, and shifting picks one of them for every
-// lane at once. The matching inputs are de-interleaved once per call into a stack buffer (at most
-// 64 KiB), so a lane's k-th weight meets the right input. The ISA is xsimd's compile-time default
-// (AVX-512 / AVX2 here, NEON on the Jetson); see cmake/PamorSimd.cmake.
+// Accumulation is always fp32 (int32, exact, for the VNNI kernel). This file's kernel is the
+// portable one: narrow formats are widened without ISA-specific code: one 32-bit lane holds 2
+// (bf16) or 4 (int8) consecutive weights, and shifting picks one of them for every lane at once.
+// The matching inputs are de-interleaved once per call into a stack buffer (at most 64 KiB), so a
+// lane's k-th weight meets the right input. The ISA is xsimd's compile-time default (AVX-512 /
+// AVX2 here, NEON on the Jetson); see cmake/PamorSimd.cmake. On AVX-512 the per-output horizontal
+// sums share one transpose-and-add tree (lane_sums_avx512.hpp).
 //
-// Threads: given a ThreadPool of more than one thread, a W of at least kParallelMinBytes is cut
-// into chunks of consecutive output rows (a multiple of the 2-row block), claimed by the pool's
-// threads, the caller included; each streams its own rows of W against the shared inputs. Every
-// output element is still one thread's dot product in the same order, so results are bit-identical
-// to one thread. Without a pool (or with a pool of 1) the code path is exactly the serial one.
+// Where the target has AVX512-BF16 / AVX512-VNNI, linear_forward multiplies bf16 / int8 weights
+// with those dot-product instructions instead (linear_kernel_avx512.hpp: about twice the portable
+// kernel's rate in cache, at the price of rounding the inputs to bf16 / quantising them to int8).
+// linear_forward_portable always runs this file's kernel (tests cover both on every machine).
+//
+// Threads: given a ThreadPool of more than one thread, a big enough W is cut into chunks of
+// consecutive output rows claimed by the pool's threads, the caller included (linear_split.hpp);
+// results are bit-identical to one thread.
 #pragma once
 
 #include <algorithm>
@@ -60,9 +65,10 @@ inline constexpr std::size_t kOutBlock = 2;
 #else
 inline constexpr std::size_t kOutBlock = 1;
 #endif
-/// Software prefetch this far ahead in each weight row: the hardware prefetcher alone left the
-/// kernel well short of the read bandwidth once the weights come from DRAM (bench/bench_linear).
-inline constexpr std::size_t kPrefetchBytes = 2048;
+/// Software prefetch this far ahead in the weight stream: the hardware prefetcher alone left the
+/// kernel well short of the read bandwidth once the weights come from DRAM (bench/bench_linear);
+/// 8 KiB beat 2 and 4 KiB for 1024-input fp32 rows and tied elsewhere (thread CPU time, a busy machine).
+inline constexpr std::size_t kPrefetchBytes = 8192;
 /// Upper bound of the stack buffer for de-interleaved inputs (narrow formats only).
 inline constexpr std::size_t kPrepBytes = 64 * 1024;
 
@@ -197,7 +203,10 @@ inline void dot_rows(const typename Format::Element* w, const float* xs, float (
   for (std::size_t c = 0; c < kFull; c += kChunk) {
     typename Format::Raw raw[O];
     for (std::size_t o = 0; o < O; ++o) {
-      prefetch(reinterpret_cast<const char*>(w + o * In + c) + kPrefetchBytes);
+      // The block's O rows are contiguous: one line per row and chunk, kPrefetchBytes ahead of
+      // where reading the block front to back would be (the former row-relative offset landed
+      // in the next row of the same block, on lines already being read).
+      prefetch(reinterpret_cast<const char*>(w + O * c + o * kChunk) + kPrefetchBytes);
       raw[o] = Format::load(w + o * In + c);
     }
     accumulate_phase<Format, 0, O, R, In>(raw, xs, c, acc);

@@ -44,10 +44,12 @@
 #include "pamor/nn/linear_split.hpp"
 #include "pamor/nn/linear_weights.hpp"
 
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VNNI__)
+// PAMOR_NN_PORTABLE_ONLY (defined before the include) keeps every format on the portable kernel,
+// e.g. to measure what these kernels' input rounding costs (tests/model: test_precision_portable).
+#if !defined(PAMOR_NN_PORTABLE_ONLY) && defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512VNNI__)
 #define PAMOR_NN_VNNI512 1
 #endif
-#if defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512BF16__)
+#if !defined(PAMOR_NN_PORTABLE_ONLY) && defined(__AVX512F__) && defined(__AVX512BW__) && defined(__AVX512BF16__)
 #define PAMOR_NN_BF16DOT512 1
 #endif
 
