@@ -52,13 +52,23 @@ pamor_target_warnings(test_generator)
 pamor_target_simd(test_generator)
 gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)
 
-add_executable(test_precision test_precision.cpp)
-target_link_libraries(test_precision PRIVATE pamor::core GTest::gtest_main)
-target_include_directories(test_precision PRIVATE ${PROJECT_SOURCE_DIR}/tools/pamor)
-target_compile_definitions(test_precision PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
-pamor_target_warnings(test_precision)
-pamor_target_simd(test_precision)
-gtest_discover_tests(test_precision DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)
+# test_precision runs the kernels linear_forward picks (on AVX512-BF16 / VNNI: inputs rounded to
+# bf16 / quantised to int8 as well); test_precision_portable the portable kernel, which rounds only
+# the weights, so one run reports what each costs.
+foreach(variant test_precision test_precision_portable)
+  add_executable(${variant} test_precision.cpp)
+  target_link_libraries(${variant} PRIVATE pamor::core GTest::gtest_main)
+  target_include_directories(${variant} PRIVATE ${PROJECT_SOURCE_DIR}/tools/pamor)
+  target_compile_definitions(${variant} PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
+  pamor_target_warnings(${variant})
+  pamor_target_simd(${variant})
+  set(_prefix "")
+  if(variant STREQUAL "test_precision_portable")
+    set(_prefix "portable.")
+  endif()
+  gtest_discover_tests(${variant} DISCOVERY_TIMEOUT 60 TEST_PREFIX "${_prefix}" PROPERTIES FIXTURES_REQUIRED model_golden)
+endforeach()
+target_compile_definitions(test_precision_portable PRIVATE PAMOR_NN_PORTABLE_ONLY)
 
 # `pamor generate` and `pamor info` on the tiny random model of the golden fixture (a copy of it
 # with self-test vectors for info --selftest).
