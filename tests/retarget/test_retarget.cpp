@@ -2,6 +2,8 @@
 // vendored Bandai clips retarget within the stated quality thresholds (which a broken solve fails).
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <random>
 
 #include "bandai_fixture.hpp"
@@ -36,6 +38,7 @@ TEST(Ik, RecoversKnownPoses) {
   retarget::IkWeights w;
   w.rest = 0.0;
   w.hand_dir = 0.1;
+  w.arm_clear = 0.0;  // random poses may put a hand in the thigh keep-out: recover them as they are
   const G1Ik ik(w);
   const G1Kinematics<double> fk;
   for (int trial = 0; trial < 20; ++trial) {
@@ -73,6 +76,66 @@ TEST(Ik, StaysInsideTheJointLimits) {
   for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
     EXPECT_GE(p.q[j], g1::kJoints[j].lower) << g1::kJoints[j].name;
     EXPECT_LE(p.q[j], g1::kJoints[j].upper) << g1::kJoints[j].name;
+  }
+}
+
+// Hands hanging against the thighs, as humans do: the G1's hips are wider, so the wrist target lies
+// inside the hip/thigh collision hulls. The clearance residual must keep the hand out. Checked on
+// the FK's link frames with the hull sizes of the collision meshes (hip_roll/hip_pitch hulls within
+// 0.055 m of the thigh axis, wrist_yaw hull 0.035 m about (0.012, 0, 0)), not via the IK's helpers.
+double hand_thigh_distance(const RobotPose<double>& pose, int side) {
+  const G1Kinematics<double> fk;
+  LinkFrames<double> f;
+  fk.links(pose, f);
+  const std::size_t roll = side == 0 ? 1 : 7, knee = side == 0 ? 3 : 9, hand = side == 0 ? 21 : 28;
+  const Vec3<double> a = f.links[roll].apply(Vec3<double>(0.02, 0, 0.02)), b = f.links[knee].p;
+  const Vec3<double> p = f.links[hand].apply(Vec3<double>(0.012, 0, 0));
+  double best = 1e300;
+  for (int i = 0; i <= 1000; ++i) best = std::min(best, (p - (a + (b - a) * (i / 1000.0))).norm());  // sampled, not projected
+  return best;
+}
+
+TEST(Ik, KeepsTheHandsOffTheThighs) {
+  RobotPose<double> rest;
+  rest.root_pos = Vec3<double>(0, 0, 0.79);
+  const G1Kinematics<double> fk;
+  LinkFrames<double> f;
+  fk.links(rest, f);
+  FrameTargets t = targets_of(rest);
+  for (int side = 0; side < 2; ++side) {  // wrist 0.04 m outside the thigh axis, a third of the way down
+    const std::size_t roll = side == 0 ? 1 : 7, knee = side == 0 ? 3 : 9;
+    const Vec3<double> a = f.links[roll].p, b = f.links[knee].p;
+    const Vec3<double> out(0, side == 0 ? 1.0 : -1.0, 0);
+    // Aim the arm from the shoulder at that spot, at 95 % of the arm's reach, so the target is
+    // reachable and only the clearance keeps the hand off it.
+    const std::size_t sh = side == 0 ? kLeftShoulder : kRightShoulder, el = side == 0 ? kLeftElbow : kRightElbow;
+    const std::size_t wr = side == 0 ? kLeftWrist : kRightWrist;
+    const double reach = (t.points[el] - t.points[sh]).norm() + (t.points[wr] - t.points[el]).norm();
+    const Vec3<double> aim = a + (b - a) / 3.0 + 0.04 * out;
+    t.points[wr] = t.points[sh] + 0.95 * reach * (aim - t.points[sh]).normalized();
+    t.points[el] = t.points[sh] + 0.5 * (t.points[wr] - t.points[sh]);
+    t.hand_dir[side] = Vec3<double>(0, 0, -1);
+  }
+  const double contact = 0.055 + 0.035;  // hull radii: below this the hand is inside the hip hull
+  for (const bool on : {true, false}) {
+    retarget::IkWeights w;
+    if (!on) w.arm_clear = 0.0;
+    const G1Ik ik(w);
+    RobotPose<double> p = rest;
+    ik.solve(p, t, nullptr, {false, false}, 100);
+    for (int side = 0; side < 2; ++side) {
+      const double d = hand_thigh_distance(p, side);
+      if (on) {
+        EXPECT_GE(d, contact) << "side " << side;
+        std::printf("side %d: hand %.4f m from the thigh axis\n", side, d);
+        const Keypoints<double> k = fk.keypoints(p);  // and it still follows the rest of the body
+        EXPECT_LT((k[kLeftShoulder] - t.points[kLeftShoulder]).norm(), 0.02);
+        EXPECT_LT((k[kLeftKnee] - t.points[kLeftKnee]).norm(), 0.02);
+      } else {
+        EXPECT_LT(d, contact - 0.02) << "side " << side << ": the target must really be inside, or this test proves nothing";
+        std::printf("side %d, no clearance term: %.4f m\n", side, d);
+      }
+    }
   }
 }
 

@@ -3,15 +3,18 @@
 // joint limits (each step is projected back into the limits), a temporal term that pulls towards
 // the previous frame's solution and a weak one towards q = 0 (it settles the redundant joints,
 // e.g. the forearm roll). Residuals: the 14 keypoint positions, the orientations of pelvis, torso
-// and both feet (rotation vector of R * R_target^T), the hand directions (wrist_yaw_link +x) and a
-// one-sided ground clearance of the sole points.
+// and both feet (rotation vector of R * R_target^T), the hand directions (wrist_yaw_link +x), a
+// one-sided ground clearance of the sole points and a one-sided clearance of each hand and
+// forearm from the same side's hip/thigh (a keep-out capsule, see thigh_capsule()).
 // The Jacobian is analytic: every joint is revolute, so the column of joint j for a point p on a
 // descendant link is a_j x (p - o_j) (a_j its world axis, o_j its origin) and for an orientation a_j.
 // A solve allocates nothing: all matrices are fixed-size.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <utility>
 
 #include "pamor/kinematics/forward_kinematics.hpp"
 #include "pamor/retarget/human_targets.hpp"
@@ -27,7 +30,38 @@ struct IkWeights {
   double temporal = 0.05;     ///< per rad (joints, root orientation) and per m (root position)
   double rest = 0.01;         ///< per rad, towards q = 0
   double ground = 3.0;        ///< per m of a sole point below FrameTargets::ground_z (one-sided)
+  double arm_clear = 5.0;     ///< per m of a hand/forearm point inside its thigh keep-out (one-sided)
 };
+
+/// Keep-out of the hip and thigh, per leg: a segment from a point on *_hip_roll_link to the
+/// *_knee_link origin. Sized from the collision hulls (assets/g1/urdf/meshes, vertex bounds): around
+/// the hip_roll_link origin the hip_pitch and hip_roll hulls reach 0.049 m sideways, 0.080 m forward
+/// and 0.067 m up, so the segment starts 0.02 m forward and up of it, and 0.055 m covers them and the
+/// thigh (hip_yaw_link hull, +-0.045 m). Humans hang their arms against the thighs; the G1's hips
+/// stick out further, so without this the hands sink into the hip hulls (MuJoCo `pamor check`).
+struct ThighCapsule {
+  Vec3<double> a, b;  ///< world segment ends
+};
+inline constexpr double kThighRadius = 0.055;
+/// Clearance from the thigh segment (m) of each arm point: the wrist_yaw_link hull (radius 0.035
+/// about (0.012, 0, 0)) and of the forearm midpoint (wrist_roll/pitch hulls, radius 0.03), each
+/// plus a 0.01 m margin, as MuJoCo's hull contacts are boxier than the capsule.
+inline constexpr double kHandClearance = kThighRadius + 0.035 + 0.01;
+inline constexpr double kForearmClearance = kThighRadius + 0.03 + 0.01;
+inline Vec3<double> thigh_top_offset() { return Vec3<double>(0.02, 0.0, 0.02); }
+inline Vec3<double> hand_centre_offset() { return Vec3<double>(0.012, 0.0, 0.0); }
+/// side 0 = left, 1 = right; links are the FK's (hip_roll 1/7, knee 3/9).
+inline ThighCapsule thigh_capsule(const LinkFrames<double>& f, int side) {
+  const std::size_t roll = side == 0 ? 1 : 7, knee = side == 0 ? 3 : 9;
+  return {f.links[roll].apply(thigh_top_offset()), f.links[knee].p};
+}
+/// Distance of p from segment [a, b]; `s` gets the closest point's parameter.
+inline double segment_distance(const Vec3<double>& p, const Vec3<double>& a, const Vec3<double>& b, double* s = nullptr) {
+  const Vec3<double> ab = b - a;
+  const double t = std::min(std::max((p - a).dot(ab) / std::max(ab.squaredNorm(), 1e-12), 0.0), 1.0);
+  if (s) *s = t;
+  return (p - (a + t * ab)).norm();
+}
 
 /// The sole of each *_ankle_roll_link: the URDF's four collision spheres (centres, radius).
 inline constexpr double kSoleRadius = 0.005;
@@ -47,13 +81,14 @@ inline double sole_height(const RigidTransform<double>& foot) {
 class G1Ik {
  public:
   static constexpr int kDof = 6 + int(g1::kNumJoints);  // root translation, root rotation, joints
-  static constexpr int kRows = 3 * int(kNumKeypoints) + 3 * 4 + 3 * 2 + 8;  // + 4 sole points per foot
+  static constexpr int kRows = 3 * int(kNumKeypoints) + 3 * 4 + 3 * 2 + 8 + 4;  // + 4 sole points per foot, 2 arm points per side
   using Jac = Eigen::Matrix<double, kRows, kDof>;
   using Res = Eigen::Matrix<double, kRows, 1>;
   using Vec = Eigen::Matrix<double, kDof, 1>;
   using Hess = Eigen::Matrix<double, kDof, kDof>;
 
   static constexpr std::size_t kTorso = 14, kFootL = 5, kFootR = 11, kHandL = 21, kHandR = 28;
+  static constexpr std::size_t kElbowL = 18, kElbowR = 25;
 
   explicit G1Ik(IkWeights w = {}) : w_(w) {
     for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
@@ -239,7 +274,49 @@ class G1Ik {
       }
     }
 
-    double cost = 0.5 * r.squaredNorm();
+    // Arm clearance from the thigh, one-sided like the ground: r = w * min(0, dist - clearance), so
+    // the cost is C1 (zero value and slope at the boundary) and a warm-started solve stays smooth.
+    // The point and the segment both move: with the closest-point parameter s held (envelope), the
+    // column of joint j is n . (a_j x (p - o_j)) [arm] - n . (a_j x (c(s) - o_j)) [leg, split over
+    // the ends]; the root columns vanish (a rigid motion of both keeps the distance).
+    for (int side = 0; side < 2; ++side) {
+      const ThighCapsule cap = thigh_capsule(f, side);
+      const std::size_t hand = side == 0 ? kHandL : kHandR, elbow = side == 0 ? kElbowL : kElbowR;
+      const std::size_t roll = side == 0 ? 1 : 7, knee = side == 0 ? 3 : 9;
+      const Vec3<double> ph = f.links[hand].apply(hand_centre_offset());
+      const Vec3<double> pf = 0.5 * (f.links[elbow].p + f.links[hand].p);
+      // The forearm midpoint sits on no single link: its motion is the mean of elbow and wrist.
+      const std::array<std::pair<Vec3<double>, double>, 2> pts{{{ph, kHandClearance}, {pf, kForearmClearance}}};
+      for (int m = 0; m < 2; ++m) {
+        const Vec3<double>& p = pts[std::size_t(m)].first;
+        double s = 0.0;
+        const double dist = segment_distance(p, cap.a, cap.b, &s);
+        const double depth = dist - pts[std::size_t(m)].second;
+        r(row) = depth < 0.0 && dist > 1e-9 ? w_.arm_clear * depth : 0.0;
+        if (jac && depth < 0.0 && dist > 1e-9) {
+          const Vec3<double> c = cap.a + s * (cap.b - cap.a);
+          const Vec3<double> n = (p - c) / dist;
+          for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
+            const Vec3<double>& o = f.links[j].p;
+            double col = 0.0;
+            if (m == 0) {
+              if (ancestor_[hand][j]) col += n.dot(axis[j].cross(p - o));
+            } else {
+              if (ancestor_[elbow][j]) col += 0.5 * n.dot(axis[j].cross(f.links[elbow].p - o));
+              if (ancestor_[hand][j]) col += 0.5 * n.dot(axis[j].cross(f.links[hand].p - o));
+            }
+            if (ancestor_[roll][j]) col -= (1.0 - s) * n.dot(axis[j].cross(cap.a - o));
+            if (ancestor_[knee][j]) col -= s * n.dot(axis[j].cross(cap.b - o));
+            J(row, 6 + int(j)) = w_.arm_clear * col;
+          }
+        }
+        ++row;
+      }
+    }
+
+    // A plain loop: Eigen's AVX-512 reduction over 72 rows trips GCC 12's -Wmaybe-uninitialized.
+    double cost = 0.0;
+    for (int i = 0; i < kRows; ++i) cost += 0.5 * r(i) * r(i);
     // Regularisers, diagonal in the parameters: temporal (towards prev) and rest (q towards 0).
     Vec reg_w = Vec::Zero(), reg_r = Vec::Zero();
     if (prev) {
@@ -255,8 +332,19 @@ class G1Ik {
     }
     for (int c = 0; c < 6; ++c) cost += 0.5 * reg_w(c) * reg_w(c) * reg_r(c) * reg_r(c);
     if (jac) {
-      H->noalias() = J.transpose().lazyProduct(J);  // coefficient-wise: no GEMM kernels for 60 x 35
-      g->noalias() = J.transpose().lazyProduct(r);
+      // Plain loops over the symmetric half: no GEMM kernels for 72 x 35, and Eigen's AVX-512
+      // reductions (lazyProduct over 72 rows) trip GCC 12's -Wmaybe-uninitialized.
+      for (int a = 0; a < kDof; ++a) {
+        for (int b = 0; b <= a; ++b) {
+          double v = 0.0;
+          for (int i = 0; i < kRows; ++i) v += J(i, a) * J(i, b);
+          (*H)(a, b) = v;
+          (*H)(b, a) = v;
+        }
+        double v = 0.0;
+        for (int i = 0; i < kRows; ++i) v += J(i, a) * r(i);
+        (*g)(a) = v;
+      }
       for (int c = 0; c < kDof; ++c) {
         const double rest = c >= 6 ? w_.rest * w_.rest : 0.0;
         (*H)(c, c) += reg_w(c) * reg_w(c) + rest;
