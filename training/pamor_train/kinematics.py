@@ -171,17 +171,7 @@ def keypoints(root_pos, root_rot, q, urdf_path: str = DEFAULT_URDF):
         root_rot = quat_xyzw_to_matrix(root_rot)
     dtype, dev = q.dtype, q.device
     joints = load_joints(urdf_path)
-    R_world: List[torch.Tensor] = []
-    p_world: List[torch.Tensor] = []
-    for i, j in enumerate(joints):
-        R_parent = root_rot if j.parent < 0 else R_world[j.parent]
-        p_parent = root_pos if j.parent < 0 else p_world[j.parent]
-        R0 = torch.as_tensor(_rpy_matrix(*j.rpy), dtype=dtype, device=dev)
-        p0 = torch.as_tensor(j.xyz, dtype=dtype, device=dev)
-        axis = torch.as_tensor(j.axis, dtype=dtype, device=dev)
-        axis = axis / axis.norm()
-        p_world.append(p_parent + (R_parent @ p0[:, None])[..., 0])
-        R_world.append(R_parent @ R0 @ axis_angle_matrix(axis, q[..., i]))
+    R_world, p_world = link_frames(root_pos, root_rot, q, urdf_path)
     link_index = {j.child: i for i, j in enumerate(joints)}
     points = []
     for name in KEYPOINT_CHILD_LINK:
