@@ -1,11 +1,11 @@
 #!/usr/bin/env bash
 # Builds the training corpus from the datasets (docs/corpus.md). Does its own set-up.
-#   scripts/build-corpus.sh [--data DIR] [--out DIR] [more options of python3 -m pamor_train.corpus]
-# DIR defaults: --data ../shared/data (the team's copy; users point it at their downloads),
-# --out corpus (intermediate files, reused by later runs, in corpus-work/).
+#   scripts/build-corpus.sh --data DIR [--out DIR] [more options of python3 -m pamor_train.corpus]
+# --data: the folder with the downloaded datasets (docs/corpus.md says where to get them);
+# --out defaults to corpus (intermediate files, reused by later runs, in corpus-work/).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-data=../shared/data
+data=
 out=corpus
 rest=()
 while [ $# -gt 0 ]; do
@@ -15,7 +15,8 @@ while [ $# -gt 0 ]; do
     *) rest+=("$1"); shift ;;
   esac
 done
-[ -d "$data" ] || { echo "build-corpus: no dataset folder '$data' (see docs/corpus.md: where to get the data)" >&2; exit 1; }
+[ -n "$data" ] || { echo "build-corpus: give --data DIR, the folder holding the datasets (docs/corpus.md: where to get them)" >&2; exit 2; }
+[ -d "$data" ] || { echo "build-corpus: no dataset folder '$data' (docs/corpus.md: where to get the data)" >&2; exit 1; }
 data=$(cd "$data" && pwd)
 mkdir -p "$(dirname "$out")"
 out=$(cd "$(dirname "$out")" && pwd)/$(basename "$out")
