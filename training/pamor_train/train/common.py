@@ -69,6 +69,27 @@ def load_checkpoint(path: str) -> Optional[dict]:
     return torch.load(path, map_location="cpu")
 
 
+def resume(path: str, modules: dict, opt, gen: torch.Generator, what: str):
+    """Loads a stage's checkpoint, if there is one, into its modules (state dicts under the same
+    keys), optimiser, sampling generator and the global RNGs. Returns (step, LossLog, checkpoint)."""
+    ck = load_checkpoint(path)
+    if ck is None:
+        return 0, LossLog(), {}
+    for key, module in modules.items():
+        module.load_state_dict(ck[key])
+    opt.load_state_dict(ck["opt"])
+    gen.set_state(ck["gen"])
+    set_rng_state(ck["rng"])
+    print(f"[{what}] resumed at step {ck['step']}", flush=True)
+    return ck["step"], LossLog(ck["log"]), ck
+
+
+def checkpoint(path: str, modules: dict, opt, gen: torch.Generator, step: int, log: "LossLog", **extra) -> None:
+    """Writes what `resume` reads (atomically)."""
+    save_checkpoint(path, {**{k: m.state_dict() for k, m in modules.items()}, "opt": opt.state_dict(), "step": step,
+                           "log": log.rows, "gen": gen.get_state(), "rng": rng_state(), **extra})
+
+
 class LossLog:
     """Losses per logged step, kept in the checkpoint and written as JSON lines + a PNG curve."""
 

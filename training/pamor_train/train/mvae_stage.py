@@ -23,16 +23,8 @@ def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 
     opt = torch.optim.AdamW(model.parameters(), lr=tcfg["lr"], weight_decay=tcfg.get("weight_decay", 0.01))
     steps, batch = tcfg["steps"], tcfg["batch"]
     ck_path = os.path.join(out_dir, "mvae.ckpt")
-    step, log = 0, common.LossLog()
-    ck = common.load_checkpoint(ck_path)
     gen = torch.Generator().manual_seed(tcfg["seed"])
-    if ck is not None:
-        model.load_state_dict(ck["model"])
-        opt.load_state_dict(ck["opt"])
-        step, log = ck["step"], common.LossLog(ck["log"])
-        gen.set_state(ck["gen"])
-        common.set_rng_state(ck["rng"])
-        print(f"[mvae] resumed at step {step}", flush=True)
+    step, log, _ = common.resume(ck_path, {"model": model}, opt, gen, "mvae")
     w = tcfg["weights"]
     bar = common.Progress(steps, "mvae", start=step)
     model.train()
@@ -60,8 +52,7 @@ def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 
                 info["held_out_recon"] = evaluate(model, held_w, dev, cfg)
             log.add(step, **info)
         if step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
-            common.save_checkpoint(ck_path, {"model": model.state_dict(), "opt": opt.state_dict(), "step": step,
-                                             "log": log.rows, "gen": gen.get_state(), "rng": common.rng_state()})
+            common.checkpoint(ck_path, {"model": model}, opt, gen, step, log)
             log.write(out_dir, "mvae")
         if stop_at is not None and step >= stop_at:
             return model

@@ -46,18 +46,10 @@ def train(cfg, tcfg: dict, mvae, windows, out_dir: str, threads=None, log_every=
     opt = torch.optim.AdamW(params, lr=tcfg["lr"], weight_decay=tcfg.get("weight_decay", 0.01))
     steps, groups = tcfg["steps"], tcfg.get("groups", 4)
     ck_path = os.path.join(out_dir, "text_encoder.ckpt")
-    step, log = 0, common.LossLog()
     gen = torch.Generator().manual_seed(tcfg["seed"] + 29)
-    ck = common.load_checkpoint(ck_path)
-    if ck is not None:
-        enc.load_state_dict(ck["model"])
-        head.load_state_dict(ck["head"])
+    step, log, ck = common.resume(ck_path, {"model": enc, "head": head}, opt, gen, "text")
+    if ck:
         log_scale.data.fill_(ck["log_scale"])
-        opt.load_state_dict(ck["opt"])
-        step, log = ck["step"], common.LossLog(ck["log"])
-        gen.set_state(ck["gen"])
-        common.set_rng_state(ck["rng"])
-        print(f"[text] resumed at step {step}", flush=True)
     bar = common.Progress(steps, "text", start=step)
     enc.train()
     t_start = time.time()
@@ -86,8 +78,7 @@ def train(cfg, tcfg: dict, mvae, windows, out_dir: str, threads=None, log_every=
         if step % log_every == 0 or step == steps:
             log.add(step, **info)
         if step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
-            common.save_checkpoint(ck_path, {"model": enc.state_dict(), "head": head.state_dict(), "log_scale": log_scale.item(),
-                                             "opt": opt.state_dict(), "step": step, "log": log.rows, "gen": gen.get_state(), "rng": common.rng_state()})
+            common.checkpoint(ck_path, {"model": enc, "head": head}, opt, gen, step, log, log_scale=log_scale.item())
             log.write(out_dir, "text_encoder")
     enc.eval()
     print(f"[text] done: {steps} steps, {(time.time() - t_start) / 60:.1f} min this run", flush=True)
