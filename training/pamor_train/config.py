@@ -100,7 +100,7 @@ def preset(name: str) -> ModelConfig:
             mvae=MVAEConfig(d_model=256, ff=512, heads=4, layers=5),
             prior=PriorConfig(d_model=256, ff=512, heads=4, layers=4),
             # The project's own small encoder (same architecture as CLIP's text tower).
-            text_encoder=TextEncoderConfig(width=256, heads=4, layers=4),
+            text_encoder=TextEncoderConfig(width=256, heads=4, layers=2),
         )
     if name == "tiny":
         # Not a product size: small enough for committed parity-test vectors.

@@ -44,7 +44,7 @@ template <class Motion_, class Text_> struct Preset {
 };
 
 /// The shipped size, the paper's size (with the real CLIP ViT-B/32 text tower), and a test size.
-using SmallPreset = Preset<MotionArch<256, 512, 4, 4, 5>, TextArch<256, 4, 4>>;
+using SmallPreset = Preset<MotionArch<256, 512, 4, 4, 5>, TextArch<256, 4, 2>>;
 using PaperPreset = Preset<MotionArch<512, 1024, 4, 8, 9>, TextArch<512, 8, 12>>;
 using TinyPreset = Preset<MotionArch<64, 128, 4, 2, 2>, TextArch<64, 4, 2>>;
 

@@ -1,7 +1,8 @@
 """Stage 2: one prior (text, valence or arousal), trained on its own (DESIGN 2.6-2.7) on latents of
 the frozen MVAE: x0-prediction at a uniformly drawn step of the cosine schedule, the condition
 replaced by the null token with probability 0.1, Huber loss on z0 plus the reconstruction,
-forward-kinematic and temporal terms on the motion the frozen decoder makes of the prediction."""
+forward-kinematic and temporal terms on the motion the frozen decoder makes of the prediction
+(on a random `decode_batch` of the batch's samples, to keep two-core training inside its budget)."""
 import os
 import time
 
@@ -35,16 +36,8 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
     opt = torch.optim.AdamW(prior.parameters(), lr=tcfg["lr"], weight_decay=tcfg.get("weight_decay", 0.01))
     steps, batch, H = tcfg["steps"], tcfg["batch"], cfg.mvae.history
     ck_path = os.path.join(out_dir, f"prior_{condition}.ckpt")
-    step, log = 0, common.LossLog()
     gen = torch.Generator().manual_seed(tcfg["seed"] + 17)
-    ck = common.load_checkpoint(ck_path)
-    if ck is not None:
-        prior.load_state_dict(ck["model"])
-        opt.load_state_dict(ck["opt"])
-        step, log = ck["step"], common.LossLog(ck["log"])
-        gen.set_state(ck["gen"])
-        common.set_rng_state(ck["rng"])
-        print(f"[prior {condition}] resumed at step {step}", flush=True)
+    step, log, _ = common.resume(ck_path, {"model": prior}, opt, gen, f"prior {condition}")
     w = tcfg["weights"]
     bar = common.Progress(steps, f"prior {condition}", start=step)
     prior.train()
@@ -64,9 +57,12 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
         z_t = q_sample(z0, t, torch.randn(z0.shape, generator=gen).to(dev), abar)
         z0_hat = prior(cond, t, hist, z_t, uncond=uncond)
         huber = Fn.smooth_l1_loss(z0_hat, z0)
-        rec = mvae.decode(mvae.from_diffusion(z0_hat), hist)
-        recon = ((rec - target) ** 2).mean()
-        terms = motion_terms(rec, target, hist, mvae.norm)
+        # The decoded-motion terms back-propagate through the frozen decoder, which costs more than
+        # the prior itself: they see the first `decode_batch` samples (already random) of the batch.
+        d = min(batch, tcfg.get("decode_batch", batch))
+        rec = mvae.decode(mvae.from_diffusion(z0_hat[:d]), hist[:d])
+        recon = ((rec - target[:d]) ** 2).mean()
+        terms = motion_terms(rec, target[:d], hist[:d], mvae.norm)
         loss = huber + w["recon"] * recon + w["fk"] * terms["fk"] + w["tdiff"] * terms["tdiff"]
         opt.zero_grad(set_to_none=True)
         loss.backward()
@@ -78,8 +74,7 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
         if step % log_every == 0 or step == steps:
             log.add(step, **info)
         if step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
-            common.save_checkpoint(ck_path, {"model": prior.state_dict(), "opt": opt.state_dict(), "step": step,
-                                             "log": log.rows, "gen": gen.get_state(), "rng": common.rng_state()})
+            common.checkpoint(ck_path, {"model": prior}, opt, gen, step, log)
             log.write(out_dir, f"prior_{condition}")
     prior.eval()
     print(f"[prior {condition}] done: {steps} steps, {(time.time() - t_start) / 60:.1f} min this run", flush=True)
