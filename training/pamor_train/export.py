@@ -74,7 +74,8 @@ def _sha256(path: str) -> str:
     return h.hexdigest()
 
 
-def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained") -> Dict:
+def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained", extra: Dict = None) -> Dict:
+    """extra: more manifest keys (e.g. licence, attribution, training) — never the ones above."""
     cfg: C.ModelConfig = bundle["config"]
     os.makedirs(out_dir, exist_ok=True)
     abar = cosine_alphas_cumprod(cfg.diffusion.steps, cfg.diffusion.cosine_s, cfg.diffusion.max_beta)
@@ -118,6 +119,10 @@ def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained") -> 
         "components": files,
         "sha256": {name: _sha256(os.path.join(out_dir, name)) for name in all_files + [TOKENIZER_FILES[0]]},
     }
+    for key, value in (extra or {}).items():
+        if key in manifest:
+            raise ValueError(f"export_model: extra key {key!r} would replace a format key")
+        manifest[key] = value
     tmp = os.path.join(out_dir, ".manifest.json.tmp")
     with open(tmp, "w") as f:
         json.dump(manifest, f, indent=2)

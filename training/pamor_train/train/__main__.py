@@ -74,10 +74,25 @@ def main(argv=None) -> int:
 
     out = a.export or os.path.join(a.out, "model")
     bundle = {"config": cfg, "mvae": mvae.cpu(), "text_encoder": enc.cpu(), "priors": {k: v.cpu() for k, v in priors.items()}}
-    export_model(bundle, out, source="trained")
+    sources = [v for v in corpus.manifest.get("sources", {}).values() if v.get("found", True)]
+    extra = {"licence": corpus.manifest.get("licence", "see the corpus"),
+             "attribution": "; ".join(dict.fromkeys(v["attribution"] for v in sources if "attribution" in v)),
+             "training": {"config": os.path.basename(a.config), "seed": tc["seed"],
+                          "steps": {k: tc[k]["steps"] for k in ("mvae", "text", "prior")},
+                          "corpus_built": corpus.manifest.get("built")}}
+    export_model(bundle, out, source=f"trained ({os.path.basename(a.config)})", extra=extra)
     timings["total"] = time.time() - t0
-    with open(os.path.join(a.out, "timings.json"), "w", encoding="utf-8") as f:
-        json.dump({k: round(v, 1) for k, v in timings.items()}, f, indent=1)
+    # One entry per invocation (a resumed or re-exported run appends), seconds per stage.
+    path = os.path.join(a.out, "timings.json")
+    runs = []
+    if os.path.exists(path):
+        with open(path, encoding="utf-8") as f:
+            old = json.load(f)
+        runs = old["runs"] if isinstance(old, dict) and "runs" in old else [old]
+    runs.append({k: round(v, 1) for k, v in timings.items()})
+    with open(path + ".partial", "w", encoding="utf-8") as f:
+        json.dump({"runs": runs}, f, indent=1)
+    os.replace(path + ".partial", path)
     print(f"[train] exported {out}; {timings['total'] / 60:.1f} min in this run: " +
           ", ".join(f"{k} {v / 60:.1f}" for k, v in timings.items() if k != "total"), file=sys.stderr)
     return 0
