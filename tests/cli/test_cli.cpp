@@ -1,7 +1,6 @@
 // The pamor command line as other tools use it: exact output shapes, and clean failures.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "pamor/io/numeric_csv.hpp"
 #include "pamor/motion/motion_csv.hpp"
 #include "test_util.hpp"
+#include "../support/cli_runner.hpp"
 
 namespace {
 
@@ -21,20 +21,9 @@ using pamor::test::exists;
 using pamor::test::fixture;
 using pamor::test::TempDir;
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = pamor::test::CliResult;
 
-Result pamor_cli(const std::string& args) {
-  const std::string cmd = std::string(PAMOR_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
+Result pamor_cli(const std::string& args) { return pamor::test::run_cli(PAMOR_EXE, args); }
 
 const std::string kClip = fixture("B_HandsUp.csv");  // 442 frames at 60 fps -> 148 frames at 20 Hz
 

@@ -1,7 +1,6 @@
 // pamor retarget as the corpus builder uses it: output shapes, batch mode, and clean failures.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 
 #include <cstdio>
 
@@ -10,6 +9,7 @@
 #include "pamor/io/numeric_csv.hpp"
 #include "pamor/motion/motion_csv.hpp"
 #include "test_util.hpp"
+#include "../support/cli_runner.hpp"
 
 namespace {
 
@@ -17,20 +17,9 @@ using pamor::test::bandai;
 using pamor::test::exists;
 using pamor::test::TempDir;
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = pamor::test::CliResult;
 
-Result pamor_cli(const std::string& args) {
-  const std::string cmd = std::string(PAMOR_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
+Result pamor_cli(const std::string& args) { return pamor::test::run_cli(PAMOR_EXE, args); }
 
 const std::string kBow = bandai("dataset-1_bow_happy_001.bvh");  // 138 frames at 30 fps -> 92 at 20 fps
 

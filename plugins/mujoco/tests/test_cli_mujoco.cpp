@@ -2,7 +2,6 @@
 // shapes, and no half-written output on failure.
 #include <gtest/gtest.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdio>
@@ -12,26 +11,16 @@
 #include "pamor/io/json.hpp"
 #include "pamor/io/numeric_csv.hpp"
 #include "pamor/motion/motion_csv.hpp"
+#include "../../../tests/support/cli_runner.hpp"
 #if defined(PAMOR_TEST_RENDER)
 #include "pamor/mujoco/image.hpp"
 #endif
 
 namespace {
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = pamor::test::CliResult;
 
-Result pamor_cli(const std::string& args) {
-  const std::string cmd = std::string(PAMOR_EXE) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
-}
+Result pamor_cli(const std::string& args) { return pamor::test::run_cli(PAMOR_EXE, args); }
 
 bool exists(const std::string& path) { return access(path.c_str(), F_OK) == 0; }
 
