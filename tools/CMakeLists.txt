@@ -1,4 +1,5 @@
-# The `pamor` command-line program: one file per command.
+# The `pamor` command-line program: one file per command; the model commands are instantiated once
+# per preset in pamor/preset_<name>.cpp (pamor/model_commands.hpp).
 add_executable(pamor
   pamor/main.cpp
   pamor/cmd_fk.cpp
@@ -7,6 +8,9 @@ add_executable(pamor
   pamor/cmd_resample.cpp
   pamor/cmd_generate.cpp
   pamor/cmd_info.cpp
+  pamor/preset_small.cpp
+  pamor/preset_paper.cpp
+  pamor/preset_tiny.cpp
   pamor/cmd_bench.cpp
   pamor/cmd_quantize.cpp
   pamor/cmd_retarget.cpp)

@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include <cstdint>
@@ -20,24 +19,16 @@
 #include "pamor/model/model_folder.hpp"
 #include "pamor/motion/motion_csv.hpp"
 #include "pamor/util/sha256.hpp"
+#include "../support/cli_runner.hpp"
 
 namespace {
 
 const std::string kModel = std::string(PAMOR_GOLDEN_DIR) + "/tiny";
 
-struct Result {
-  int status;
-  std::string output;
-};
+using Result = pamor::test::CliResult;
 
 Result run(const std::string& args, const char* command = "generate") {
-  const std::string cmd = std::string(PAMOR_EXE) + " " + command + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return {WIFEXITED(st) ? WEXITSTATUS(st) : -1, out};
+  return pamor::test::run_cli(PAMOR_EXE, std::string(command) + " " + args);
 }
 
 struct TempDir {
@@ -133,6 +124,23 @@ TEST(GenerateCli, ScriptEditsMeasuredAffectAndDeterminism) {
   EXPECT_EQ(pamor::read_motion_csv(dir.file("d.csv"), 50.0).frames.size(), 158u);
 }
 
+TEST(GenerateCli, GuidanceWeightsSelectThePriors) {
+  TempDir dir;
+  const std::string base = "--model " + kModel + " --prompt walk --seconds 2 --seed 2 --arousal 0.3";
+  // With the valence prior's weight 0 it is not evaluated: the commanded valence changes nothing.
+  Result r = run(base + " --guidance 5,0,2 --valence -0.8 --out " + dir.file("a.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("guidance: text 5, valence 0, arousal 2"), std::string::npos) << r.output;
+  ASSERT_EQ(run(base + " --guidance 5,0,2 --valence 0.8 --out " + dir.file("b.csv")).status, 0);
+  EXPECT_EQ(slurp(dir.file("a.csv")), slurp(dir.file("b.csv")));
+  // With the model's default weights (5, 2, 2) it does.
+  r = run(base + " --valence -0.8 --out " + dir.file("c.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("guidance: text 5, valence 2, arousal 2"), std::string::npos) << r.output;
+  ASSERT_EQ(run(base + " --valence 0.8 --out " + dir.file("d.csv")).status, 0);
+  EXPECT_NE(slurp(dir.file("c.csv")), slurp(dir.file("d.csv")));
+}
+
 TEST(GenerateCli, BadInputFailsCleanly) {
   TempDir dir;
   const std::string out = dir.file("out.csv");
@@ -155,6 +163,9 @@ TEST(GenerateCli, BadInputFailsCleanly) {
       {ok + " --script " + dir.write("s4.json", "[{\"t\": -1, \"valence\": 0}]"), 1, "\"t\" must be a number >= 0"},
       {ok + " --script " + dir.write("s5.json", "[{\"t\": 1}]"), 1, "changes nothing"},
       {ok + " --script " + dir.write("s6.json", "[{\"t\": 1, \"valence\": 0"), 1, "s6.json"},
+      {ok + " --guidance 5,2", 2, "--guidance needs 3 numbers"},
+      {ok + " --guidance 5,2,-1", 2, "--guidance weights must be in [0, 20]"},
+      {ok + " --guidance 5,2,nan", 2, "--guidance needs 3 numbers"},
   };
   for (const Case& c : cases) {
     const Result r = run(c.args);

@@ -61,6 +61,27 @@ class Args {
     return v;
   }
 
+  /// Exactly `count` finite numbers separated by `sep` ("1,2,3", "320x400").
+  std::vector<double> numbers(const std::string& name, char sep, std::size_t count) const {
+    const std::string s = str(name);
+    std::vector<double> out;
+    std::size_t start = 0, seps = 0;
+    for (char c : s) seps += c == sep;
+    while (true) {
+      const std::size_t end = s.find(sep, start);
+      const std::string part = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
+      char* e = nullptr;
+      const double v = std::strtod(part.c_str(), &e);
+      if (part.empty() || *e != '\0' || !std::isfinite(v)) break;
+      out.push_back(v);
+      if (end == std::string::npos) break;
+      start = end + 1;
+    }
+    if (out.size() != count || seps != count - 1)
+      throw UsageError(name + " needs " + std::to_string(count) + " numbers separated by '" + sep + "', got '" + s + "'");
+    return out;
+  }
+
   /// A whole number in [lo, hi], or `fallback` when the option is absent.
   long long integer(const std::string& name, long long fallback, long long lo, long long hi) const {
     if (!has(name)) return fallback;

@@ -27,27 +27,6 @@ int int_option(const Args& a, const char* name, int def, int lo, int hi) {
   return static_cast<int>(v);
 }
 
-// "a,b,c" (or "WxH" with sep 'x') as finite numbers.
-std::vector<double> number_list(const Args& a, const char* name, char sep, std::size_t count) {
-  const std::string s = a.str(name);
-  std::vector<double> out;
-  std::size_t start = 0;
-  while (true) {
-    const std::size_t end = s.find(sep, start);
-    const std::string part = s.substr(start, end == std::string::npos ? std::string::npos : end - start);
-    char* e = nullptr;
-    const double v = std::strtod(part.c_str(), &e);
-    if (part.empty() || *e != '\0' || !std::isfinite(v)) break;
-    out.push_back(v);
-    if (end == std::string::npos) break;
-    start = end + 1;
-  }
-  if (out.size() != count || std::count(s.begin(), s.end(), sep) != static_cast<long>(count - 1))
-    throw UsageError(std::string(name) + " needs " + std::to_string(count) + " numbers separated by '" + sep + "', got '" +
-                     s + "'");
-  return out;
-}
-
 }  // namespace
 
 int cmd_render(int argc, char** argv) {
@@ -63,7 +42,7 @@ int cmd_render(int argc, char** argv) {
   const int cols = int_option(args, "--cols", std::min(n, 4), 1, 256);
   int tile_w = 320, tile_h = 400;
   if (args.has("--size")) {
-    const std::vector<double> wh = number_list(args, "--size", 'x', 2);
+    const std::vector<double> wh = args.numbers("--size", 'x', 2);
     if (wh[0] != std::floor(wh[0]) || wh[1] != std::floor(wh[1]) || wh[0] < 16 || wh[1] < 16 || wh[0] > 4096 || wh[1] > 4096)
       throw UsageError("--size must be WxH with whole numbers from 16 to 4096, got '" + args.str("--size") + "'");
     tile_w = static_cast<int>(wh[0]);
@@ -73,7 +52,7 @@ int cmd_render(int argc, char** argv) {
     throw UsageError("the sheet would be larger than 16384 pixels a side");
   mujoco::CameraView view;
   if (args.has("--camera")) {
-    const std::vector<double> c = number_list(args, "--camera", ',', 3);
+    const std::vector<double> c = args.numbers("--camera", ',', 3);
     if (!(c[2] > 0)) throw UsageError("--camera distance must be positive");
     view.azimuth = c[0];
     view.elevation = c[1];
@@ -81,7 +60,7 @@ int cmd_render(int argc, char** argv) {
   }
   std::array<double, 3> offset{0.0, 1.0, 0.0};
   if (args.has("--overlay-offset")) {
-    const std::vector<double> o = number_list(args, "--overlay-offset", ',', 3);
+    const std::vector<double> o = args.numbers("--overlay-offset", ',', 3);
     offset = {o[0], o[1], o[2]};
   }
 

@@ -51,7 +51,7 @@ const Command kCommands[] = {
      "  --ground             shift the clip vertically so its feet stand on z = 0: the 5th percentile over\n"
      "                       frames of the lower ankle keypoint is put at 0.036 m, its height standing flat\n"},
     {"generate", pamor::cli::cmd_generate,
-     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json]",
+     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A]",
      "roll a model out: whole-body G1 motion for an action and an affect, with edits while it moves",
      "  --model DIR          a model folder (weights/pamor-small); every file is checked against its manifest\n"
      "  --prompt TEXT        the action in words, e.g. \"wave right hand\"\n"
@@ -62,6 +62,8 @@ const Command kCommands[] = {
      "  --script E.json      edits during the rollout, each applied at the first primitive starting at or after\n"
      "                       its time: [{\"t\": 4.0, \"prompt\": \"bow\"}, {\"t\": 6.0, \"valence\": -0.6}]; values\n"
      "                       outside [-1, 1] are clamped, as live commands are\n"
+     "  --guidance T,V,A     the composer's weights of the text, valence and arousal priors, each in [0, 20]\n"
+     "                       (default: the model's, 5,2,2); a prior with weight 0 is not evaluated\n"
      "  --threads N          threads for the networks (default 1)\n"
      "  --tokenizer FILE     CLIP merges (default: the model folder's clip_bpe_merges.txt)\n"
      "  Prints, per primitive, the commanded valence/arousal and those the labeller measures on the motion\n"
