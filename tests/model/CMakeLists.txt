@@ -85,3 +85,17 @@ if(TARGET pamor)
   add_dependencies(test_generate_cli pamor)
   gtest_discover_tests(test_generate_cli DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_selftest)  # which itself requires model_golden
 endif()
+
+# The shipped trained weights (weights/pamor-small): the stored self-test vectors are recomputed by
+# the PyTorch reference from the folder's weights (so they are PyTorch's output for exactly these
+# weights), and the C++ core reproduces them (`pamor info --selftest`: prompt embeddings and a
+# 3-primitive rollout with injected noise).
+set(shipped_small ${PROJECT_SOURCE_DIR}/weights/pamor-small)
+add_test(NAME weights_small_reference
+  COMMAND ${PAMOR_PYTHON} -m pamor_train.golden --model ${shipped_small} --check-selftest
+  WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/training)
+set_tests_properties(weights_small_reference PROPERTIES
+  ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
+if(TARGET pamor)
+  add_test(NAME weights_small_selftest COMMAND pamor info --model ${shipped_small} --selftest)
+endif()

@@ -201,6 +201,30 @@ def add_selftest(model_dir: str, seed: int = 1234) -> str:
     return path
 
 
+def check_selftest(model_dir: str, tolerance: float = 1e-9) -> float:
+    """Recomputes a model folder's self-test vectors with this PyTorch from the folder's weights and
+    returns the worst relative difference to the stored ones (raises when over `tolerance` or when a
+    vector is missing): the stored file is then PyTorch's output for exactly these weights, so
+    `pamor info --selftest` compares the C++ core with the PyTorch reference."""
+    import os
+    stored, meta = safetensors_io.load(os.path.join(model_dir, SELFTEST_FILE))
+    bundle = load_model(model_dir)
+    fresh = {k: v for k, v in make_golden(bundle, int(meta.get("seed", 1234))).items() if k.startswith(SELFTEST_KEYS)}
+    if sorted(fresh) != sorted(stored):
+        raise ValueError(f"{model_dir}: stored self-test vectors {sorted(stored)} differ in names from {sorted(fresh)}")
+    worst = 0.0
+    for k, want in stored.items():
+        got = fresh[k]
+        if got.shape != want.shape:
+            raise ValueError(f"{model_dir}: self-test {k}: shape {got.shape}, stored {want.shape}")
+        scale = max(float(np.abs(want).max()), 1e-12)
+        err = float(np.abs(got.astype(np.float64) - want.astype(np.float64)).max()) / scale
+        worst = max(worst, err)
+        if not err <= tolerance:
+            raise ValueError(f"{model_dir}: self-test {k}: relative difference {err:.3g} > {tolerance:g}")
+    return worst
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", help="model folder to read")
@@ -213,12 +237,18 @@ def main(argv=None) -> int:
     ap.add_argument("--seed", type=int, default=1234, help="seed of inputs and injected noise")
     ap.add_argument("--out", help="golden file to write")
     ap.add_argument("--selftest", action="store_true", help="with --model: store self-test vectors in the folder instead")
+    ap.add_argument("--check-selftest", action="store_true",
+                    help="with --model: recompute the folder's stored self-test vectors and fail if they differ")
     args = ap.parse_args(argv)
-    if args.selftest:
+    if args.selftest or args.check_selftest:
         if not args.model:
-            ap.error("--selftest needs --model DIR")
+            ap.error("--selftest and --check-selftest need --model DIR")
         torch.set_num_threads(1)
-        print(f"wrote {add_selftest(args.model, args.seed)}")
+        if args.check_selftest:
+            print(f"{args.model}: stored self-test vectors reproduced "
+                  f"(worst relative difference {check_selftest(args.model):.3g})")
+        else:
+            print(f"wrote {add_selftest(args.model, args.seed)}")
         return 0
     if not args.out:
         ap.error("--out is required")

@@ -86,6 +86,22 @@ class GoldenTest(unittest.TestCase):
             emb = b["text_encoder"](torch.from_numpy(g["text.ids"]))
         self.assertLess(np.abs(emb.numpy() - g["text.embedding"]).max(), 1e-5)
 
+    def test_stored_selftest_is_checked_against_pytorch(self):
+        import shutil
+        from pamor_train.golden import SELFTEST_FILE, add_selftest, check_selftest
+        model = os.path.join(self.tmp.name, "selftest-model")
+        shutil.copytree(self.model, model)
+        add_selftest(model)
+        self.assertEqual(check_selftest(model), 0.0)
+        # A stored vector that is not what PyTorch computes from these weights is caught.
+        path = os.path.join(model, SELFTEST_FILE)
+        tensors, meta = st.load(path)
+        tensors["rollout.frames"] = tensors["rollout.frames"].copy()
+        tensors["rollout.frames"][1, 2, 3] += 1e-3
+        st.save(path, tensors, meta)
+        with self.assertRaisesRegex(ValueError, "rollout.frames: relative difference"):
+            check_selftest(model)
+
 
 if __name__ == "__main__":
     unittest.main()
