@@ -1,15 +1,27 @@
 #!/usr/bin/env bash
-# The Quick start's first command: builds `pamor` and runs it on a shipped G1 clip —
-# forward kinematics, 20 Hz features, corpus statistics and the valence/arousal labels of every
-# 400 ms primitive. Outputs land in out/.
+# The Quick start's first command: builds `pamor`, generates 10 s of "wave right hand" (happy,
+# lively) with the shipped weights and renders a contact sheet of it when the MuJoCo plugin is
+# built; then labels a shipped G1 clip — forward kinematics, 20 Hz features, corpus statistics and
+# the valence/arousal of every 400 ms primitive. Outputs land in out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-scripts/setup-debian.sh build
+scripts/setup-debian.sh build mujoco
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release >/dev/null
 cmake --build build -j"$(nproc)" --target pamor
 pamor=build/tools/pamor
 clips=assets/motions/g1-moves
 mkdir -p out
+
+echo "generating 10 s of 'wave right hand' at valence +0.7, arousal +0.5 with weights/pamor-small"
+$pamor generate --model weights/pamor-small --prompt "wave right hand" --valence 0.7 --arousal 0.5 \
+  --seconds 10 --seed 1 --out out/wave.csv
+if $pamor help 2>&1 | grep -q '^  render '; then
+  $pamor render --in out/wave.csv --fps 20 --out out/wave.png --frames 12 --cols 6
+  echo "wrote out/wave.csv and its contact sheet out/wave.png"
+else
+  echo "wrote out/wave.csv (no MuJoCo renderer in this build: no contact sheet)"
+fi
+echo
 
 $pamor fk --in $clips/B_HandsUp.csv --fps 60 --out out/B_HandsUp.keypoints.csv
 $pamor features --in $clips/B_HandsUp.csv --fps 60 --out out/B_HandsUp.features.csv

@@ -80,7 +80,8 @@ set_tests_properties(model_selftest_tiny PROPERTIES FIXTURES_REQUIRED model_gold
 if(TARGET pamor)
   add_executable(test_generate_cli test_generate_cli.cpp)
   target_link_libraries(test_generate_cli PRIVATE pamor::core GTest::gtest_main)
-  target_compile_definitions(test_generate_cli PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_EXE="$<TARGET_FILE:pamor>")
+  target_compile_definitions(test_generate_cli PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_EXE="$<TARGET_FILE:pamor>"
+    PAMOR_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/weights/pamor-small")
   pamor_target_warnings(test_generate_cli)
   add_dependencies(test_generate_cli pamor)
   gtest_discover_tests(test_generate_cli DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_selftest)  # which itself requires model_golden

@@ -141,6 +141,38 @@ TEST(GenerateCli, GuidanceWeightsSelectThePriors) {
   EXPECT_NE(slurp(dir.file("c.csv")), slurp(dir.file("d.csv")));
 }
 
+// The shipped trained model through the README's Quick start command: plausible motion, and the
+// commanded arousal measured back on it (docs/results.md has the full evaluation; this is the
+// smoke test that it still holds: the margin is a fraction of what was measured there).
+TEST(ShippedModel, QuickStartRollsOutAndFollowsArousal) {
+  TempDir dir;
+  const std::string model = PAMOR_SHIPPED_MODEL;
+  double sum[2] = {0.0, 0.0};  // measured arousal at -0.8, at +0.8
+  int count[2] = {0, 0};
+  for (int seed = 1; seed <= 2; ++seed) {
+    for (const double arousal : {-0.8, 0.8}) {
+      const std::string out = dir.file("walk" + std::to_string(seed) + std::to_string(arousal > 0) + ".csv");
+      const Result r = run("--model " + model + " --prompt \"walk forward\" --valence 0 --arousal " + std::to_string(arousal) +
+                           " --seconds 4 --seed " + std::to_string(seed) + " --out " + out);
+      ASSERT_EQ(r.status, 0) << r.output;
+      const std::vector<Row> rows = table(r.output);
+      ASSERT_EQ(rows.size(), 10u) << r.output;
+      for (std::size_t k = 2; k < rows.size(); ++k) sum[arousal > 0] += rows[k].a_meas, ++count[arousal > 0];  // after the start
+      const pamor::Motion m = pamor::read_motion_csv(out, 20.0);
+      ASSERT_EQ(m.frames.size(), 80u);
+      for (const pamor::Pose& f : m.frames) {
+        ASSERT_TRUE(f.root_pos.allFinite());
+        EXPECT_GT(f.root_pos.z(), 0.55);  // standing height 0.79 m: not fallen, not crouched to the floor
+        EXPECT_LT(f.root_pos.z(), 1.0);
+      }
+    }
+  }
+  const double low = sum[0] / count[0], high = sum[1] / count[1];
+  // docs/results.md: "walk forward" arousal slope +0.99, i.e. ~1.6 between -0.8 and +0.8; 1.47 here
+  // when this test was written. A model whose arousal prior did nothing would give ~0.
+  EXPECT_GT(high - low, 0.6) << "measured arousal at -0.8: " << low << ", at +0.8: " << high;
+}
+
 TEST(GenerateCli, BadInputFailsCleanly) {
   TempDir dir;
   const std::string out = dir.file("out.csv");

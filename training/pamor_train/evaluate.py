@@ -1,0 +1,351 @@
+"""Evaluation of a trained model through the shipped C++ generator (`pamor generate`), as in
+docs/results.md. Not a test: it measures and reports, whatever the numbers are.
+
+  /usr/bin/python3 -m pamor_train.evaluate --pamor build/tools/pamor --model weights/pamor-small \
+      --corpus corpus --out eval [--jobs 2] [--seeds 3] [--grid 7] [--seconds 4]
+
+1. Affect control: every held-out action class's canonical prompt x a grid x grid of commanded
+   (valence, arousal) in [-0.8, 0.8] x seeds; each rollout is measured back by the labeller
+   (`pamor generate` prints the measured label per primitive) over its primitives after the first
+   `--skip` (the start from the standing pose). Per axis: least-squares slope of measured on
+   commanded, Spearman rho; cross-axis rho (commanded valence vs measured arousal and vice versa),
+   pooled over prompts and, as a diagnosis, with each prompt's mean removed.
+2. Plausibility of 60 s rollouts with prompt and affect edits every 6 s (one per seed): non-finite
+   values, joint values clamped to the URDF limits (counted before clamping by the generator), root
+   height range, foot sliding while in contact, joint jerk.
+3. Speed of `pamor generate` per primitive (its own min/median/max) beside `pamor bench` for the
+   same preset in the same run (floor = weight bytes / read bandwidth).
+
+Writes OUT/results.json, OUT/results.md (the tables), OUT/affect_control.png."""
+import argparse
+import concurrent.futures as cf
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+import tempfile
+from typing import List
+
+import numpy as np
+
+from . import kinematics as K
+
+ROW = re.compile(r"^\s*(\d+)\s+([\d.]+)\s+([+-][\d.]+) / ([+-][\d.]+|nan)\s+([+-][\d.]+) / ([+-][\d.]+|nan)\s*(.*)$")
+SUMMARY = re.compile(r"^(\d+) primitives .*?, (\d+) joint values clamped .*?min ([\d.]+) / median ([\d.]+) / max ([\d.]+)")
+FPS = 20.0
+
+
+def run_generate(pamor: str, model: str, prompt: str, valence: float, arousal: float, seed: int, seconds: float,
+                 out_csv: str, script: str = None) -> dict:
+    cmd = [pamor, "generate", "--model", model, "--prompt", prompt, "--valence", f"{valence:.4f}",
+           "--arousal", f"{arousal:.4f}", "--seed", str(seed), "--seconds", f"{seconds:g}", "--out", out_csv]
+    if script:
+        cmd += ["--script", script]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({r.returncode}): {r.stderr.strip()}")
+    rows, summary = [], None
+    for line in r.stdout.splitlines():
+        m = ROW.match(line)
+        if m:
+            rows.append({"k": int(m[1]), "t": float(m[2]), "v_cmd": float(m[3]), "v": float(m[4]),
+                         "a_cmd": float(m[5]), "a": float(m[6]), "prompt": m[7].strip()})
+            continue
+        m = SUMMARY.match(line)
+        if m:
+            summary = {"primitives": int(m[1]), "clamped": int(m[2]), "ms": [float(m[3]), float(m[4]), float(m[5])]}
+    if summary is None or len(rows) != summary["primitives"]:
+        raise RuntimeError(f"{' '.join(cmd)}: unexpected output:\n{r.stdout}")
+    return {"rows": rows, **summary}
+
+
+def spearman(x, y) -> float:
+    def ranks(a):
+        a = np.asarray(a, dtype=np.float64)
+        order = np.argsort(a, kind="mergesort")
+        r = np.empty(len(a))
+        r[order] = np.arange(len(a))
+        # average ties
+        for v in np.unique(a):
+            sel = a == v
+            if sel.sum() > 1:
+                r[sel] = r[sel].mean()
+        return r
+    rx, ry = ranks(x), ranks(y)
+    if rx.std() == 0 or ry.std() == 0:
+        return math.nan
+    return float(np.corrcoef(rx, ry)[0, 1])
+
+
+def slope(x, y) -> float:
+    x, y = np.asarray(x, dtype=np.float64), np.asarray(y, dtype=np.float64)
+    xc = x - x.mean()
+    return float((xc * (y - y.mean())).sum() / (xc * xc).sum())
+
+
+def heldout_prompts(corpus_dir: str) -> List[str]:
+    with open(os.path.join(corpus_dir, "manifest.json"), encoding="utf-8") as f:
+        actions = json.load(f)["actions"]
+    with open(os.path.join(corpus_dir, "sequences.json"), encoding="utf-8") as f:
+        seqs = json.load(f)
+    present = sorted({s["action"] for s in seqs if s["split"] == "held_out" and s["kind"] == "segment"})
+    return [actions[a]["prompts"][0] for a in present]
+
+
+def affect_grid(a, prompts, tmp) -> dict:
+    levels = np.linspace(-0.8, 0.8, a.grid)
+    jobs = [(p, float(v), float(ar), s) for p in prompts for v in levels for ar in levels for s in range(1, a.seeds + 1)]
+    results = []
+
+    def one(numbered):
+        i, (p, v, ar, s) = numbered
+        csv = os.path.join(tmp, f"grid{i}.csv")
+        out = run_generate(a.pamor, a.model, p, v, ar, s, a.seconds, csv)
+        os.remove(csv)
+        kept = out["rows"][a.skip:]
+        return {"prompt": p, "v_cmd": v, "a_cmd": ar, "seed": s,
+                "v": float(np.mean([r["v"] for r in kept])), "a": float(np.mean([r["a"] for r in kept]))}
+
+    with cf.ThreadPoolExecutor(a.jobs) as ex:
+        for i, r in enumerate(ex.map(one, enumerate(jobs))):
+            results.append(r)
+            if (i + 1) % 100 == 0 or i + 1 == len(jobs):
+                print(f"[evaluate] affect grid {i + 1}/{len(jobs)}", file=sys.stderr, flush=True)
+    vc, ac = np.array([r["v_cmd"] for r in results]), np.array([r["a_cmd"] for r in results])
+    vm, am = np.array([r["v"] for r in results]), np.array([r["a"] for r in results])
+    # Within-prompt: each prompt's mean measured value removed (the action's own posture and energy).
+    pid = np.array([prompts.index(r["prompt"]) for r in results])
+    vw, aw = vm.copy(), am.copy()
+    for i in range(len(prompts)):
+        vw[pid == i] -= vm[pid == i].mean()
+        aw[pid == i] -= am[pid == i].mean()
+    per_prompt = []
+    for i, p in enumerate(prompts):
+        s = pid == i
+        per_prompt.append({"prompt": p, "valence_rho": spearman(vc[s], vm[s]), "valence_slope": slope(vc[s], vm[s]),
+                           "arousal_rho": spearman(ac[s], am[s]), "arousal_slope": slope(ac[s], am[s]),
+                           "valence_mean": float(vm[s].mean()), "arousal_mean": float(am[s].mean())})
+    summary = {
+        "pooled": {"valence_rho": spearman(vc, vm), "valence_slope": slope(vc, vm),
+                   "arousal_rho": spearman(ac, am), "arousal_slope": slope(ac, am),
+                   "cross_vcmd_arousal_rho": spearman(vc, am), "cross_acmd_valence_rho": spearman(ac, vm)},
+        "within_prompt": {"valence_rho": spearman(vc, vw), "valence_slope": slope(vc, vw),
+                          "arousal_rho": spearman(ac, aw), "arousal_slope": slope(ac, aw),
+                          "cross_vcmd_arousal_rho": spearman(vc, aw), "cross_acmd_valence_rho": spearman(ac, vw)},
+    }
+    return {"levels": levels.tolist(), "rollouts": results, "summary": summary, "per_prompt": per_prompt}
+
+
+def foot_metrics(m: np.ndarray, contact_height: float = 0.03):
+    """m [N, 36] motion at 20 Hz -> (sliding speeds in contact [m/s], lowest sole z per frame)."""
+    pos, quat, q = m[:, 0:3], m[:, 3:7], m[:, 7:]
+    import torch
+    R = K.quat_xyzw_to_matrix(torch.as_tensor(quat, dtype=torch.float64))
+    Rl, pl = K.link_frames(torch.as_tensor(pos, dtype=torch.float64), R, torch.as_tensor(q, dtype=torch.float64))
+    joints = K.load_joints()
+    index = {j.child: i for i, j in enumerate(joints)}
+    c = torch.as_tensor(K.SOLE_POINTS, dtype=torch.float64)
+    slides, lowest = [], []
+    for link in ("left_ankle_roll_link", "right_ankle_roll_link"):
+        i = index[link]
+        pts = pl[i][:, None, :] + (Rl[i][:, None, :, :] @ c[..., None])[..., 0]   # [N, 4, 3]
+        z = (pts[..., 2].amin(dim=1) - K.SOLE_RADIUS).numpy()
+        centre = pts.mean(dim=1).numpy()
+        lowest.append(z)
+        v = np.linalg.norm(np.diff(centre[:, :2], axis=0), axis=1) * FPS
+        both = (z[1:] < contact_height) & (z[:-1] < contact_height)
+        slides.append(v[both])
+    return np.concatenate(slides), np.minimum(lowest[0], lowest[1])
+
+
+def plausibility(a, prompts, tmp) -> dict:
+    rng = np.random.default_rng(7)
+    runs = []
+    for s in range(1, a.seeds + 1):
+        edits = []
+        for t in np.arange(6.0, 60.0, 6.0):
+            e = {"t": float(t), "valence": float(np.round(rng.uniform(-0.8, 0.8), 2)),
+                 "arousal": float(np.round(rng.uniform(-0.8, 0.8), 2))}
+            if int(t) % 12 == 0:
+                e["prompt"] = prompts[int(rng.integers(len(prompts)))]
+            edits.append(e)
+        script = os.path.join(tmp, f"edits{s}.json")
+        with open(script, "w", encoding="utf-8") as f:
+            json.dump(edits, f)
+        csv = os.path.join(tmp, f"long{s}.csv")
+        out = run_generate(a.pamor, a.model, prompts[(s - 1) % len(prompts)], 0.0, 0.0, s, 60.0, csv, script)
+        m = np.loadtxt(csv, delimiter=",", ndmin=2)
+        finite = bool(np.all(np.isfinite(m)))
+        q = m[:, 7:]
+        jerk = np.abs(np.diff(q, n=3, axis=0)) * FPS ** 3
+        slide, lowest = foot_metrics(m)
+        runs.append({"seed": s, "frames": int(len(m)), "finite": finite, "clamped_joint_values": out["clamped"],
+                     "joint_values": int(q.size), "root_z_min": float(m[:, 2].min()), "root_z_max": float(m[:, 2].max()),
+                     "lowest_sole_min": float(lowest.min()), "lowest_sole_max": float(lowest.max()),
+                     "slide_mean_mps": float(slide.mean()) if slide.size else math.nan,
+                     "slide_p95_mps": float(np.percentile(slide, 95)) if slide.size else math.nan,
+                     "contact_fraction": float(slide.size / (2 * (len(m) - 1))),
+                     "jerk_median": float(np.median(jerk)), "jerk_p95": float(np.percentile(jerk, 95)),
+                     "jerk_max": float(jerk.max()), "ms": out["ms"], "edits": edits})
+        print(f"[evaluate] 60 s rollout seed {s}: done", file=sys.stderr, flush=True)
+    return {"runs": runs}
+
+
+def reference(corpus_dir: str) -> dict:
+    """The same plausibility measures on the held-out corpus segments (retargeted human motion):
+    what real motion scores under them."""
+    from .corpus import store
+    c = store.load(corpus_dir)
+    slides, jerks, root_z, lowest = [], [], [], []
+    for i, s in enumerate(c.sequences):
+        if s["split"] != "held_out" or s["kind"] != "segment" or s["frames"] < 10:
+            continue
+        m = c.sequence_motion(i).astype(np.float64)
+        sl, lo = foot_metrics(m)
+        slides.append(sl), lowest.append(lo), root_z.append(m[:, 2])
+        jerks.append(np.abs(np.diff(m[:, 7:], n=3, axis=0)).ravel() * FPS ** 3)
+    sl, jk, rz, lo = (np.concatenate(x) for x in (slides, jerks, root_z, lowest))
+    return {"segments": len(slides), "frames": int(len(rz)), "root_z_min": float(rz.min()), "root_z_max": float(rz.max()),
+            "lowest_sole_min": float(lo.min()), "lowest_sole_max": float(lo.max()),
+            "slide_mean_mps": float(sl.mean()), "slide_p95_mps": float(np.percentile(sl, 95)),
+            "contact_fraction": float(sl.size / (2 * len(rz))), "jerk_median": float(np.median(jk)),
+            "jerk_p95": float(np.percentile(jk, 95)), "jerk_max": float(jk.max())}
+
+
+def speed(a) -> dict:
+    r = subprocess.run([a.pamor, "bench", "--preset", a.preset, "--threads", "1", "--primitives", "50", "--json"],
+                       capture_output=True, text=True, check=True)
+    bench = json.loads(r.stdout)
+    tmp_csv = tempfile.mktemp(suffix=".csv")
+    g = run_generate(a.pamor, a.model, "wave right hand", 0.5, 0.5, 1, 40.0, tmp_csv)
+    os.remove(tmp_csv)
+    return {"bench": bench, "generate_ms": g["ms"], "generate_ratio_to_floor": g["ms"][1] / bench["floor_ms"]}
+
+
+def plot(grid: dict, path: str) -> None:
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    R = grid["rollouts"]
+    lv = np.array(grid["levels"])
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4.2))
+    for ax, key, name in ((axes[0], "v", "valence"), (axes[1], "a", "arousal")):
+        cmd = np.array([r[key + "_cmd"] for r in R])
+        meas = np.array([r[key] for r in R])
+        means = [meas[np.isclose(cmd, x)].mean() for x in lv]
+        lo = [np.percentile(meas[np.isclose(cmd, x)], 10) for x in lv]
+        hi = [np.percentile(meas[np.isclose(cmd, x)], 90) for x in lv]
+        ax.scatter(cmd + np.random.default_rng(0).uniform(-0.03, 0.03, len(cmd)), meas, s=2, alpha=0.15, color="tab:gray")
+        ax.fill_between(lv, lo, hi, alpha=0.25, color="tab:blue", label="10-90 %")
+        ax.plot(lv, means, "o-", color="tab:blue", label="mean")
+        ax.plot([-1, 1], [-1, 1], "k--", lw=0.8, label="measured = commanded")
+        ax.set_xlim(-1, 1), ax.set_ylim(-1.05, 1.05)
+        ax.set_xlabel(f"commanded {name}"), ax.set_ylabel(f"measured {name}")
+        p = grid["summary"]["pooled"]
+        ax.set_title(f"{name}: rho {p[name + '_rho']:+.2f}, slope {p[name + '_slope']:+.2f}", fontsize=10)
+        ax.legend(fontsize=7, loc="upper left")
+    ax = axes[2]
+    vm = np.array([[np.mean([r["v"] for r in R if np.isclose(r["v_cmd"], v) and np.isclose(r["a_cmd"], ar)]) for v in lv] for ar in lv])
+    am = np.array([[np.mean([r["a"] for r in R if np.isclose(r["v_cmd"], v) and np.isclose(r["a_cmd"], ar)]) for v in lv] for ar in lv])
+    V, A = np.meshgrid(lv, lv)
+    ax.scatter(V, A, s=10, color="k", label="commanded")
+    ax.quiver(V, A, vm - V, am - A, angles="xy", scale_units="xy", scale=1, width=0.004, color="tab:red", alpha=0.7)
+    ax.scatter(vm, am, s=10, color="tab:red", label="measured (mean over prompts, seeds)")
+    ax.set_xlim(-1.05, 1.05), ax.set_ylim(-1.05, 1.05), ax.set_aspect("equal")
+    ax.set_xlabel("valence"), ax.set_ylabel("arousal"), ax.legend(fontsize=7, loc="lower left")
+    ax.set_title("commanded -> measured", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
+def fmt(x: float) -> str:
+    return "nan" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:+.2f}"
+
+
+def markdown(res: dict) -> str:
+    g = res["affect"]
+    out = ["### Affect control", "",
+           f"{len(g['per_prompt'])} held-out prompts x {len(g['levels'])} x {len(g['levels'])} commanded (valence, arousal) "
+           f"in [-0.8, 0.8] x {res['args']['seeds']} seeds = {len(g['rollouts'])} rollouts of {res['args']['seconds']:g} s, "
+           f"measured over primitives {res['args']['skip']}+.", "",
+           "| | valence rho | valence slope | arousal rho | arousal slope | cross rho (V cmd, A meas) | cross rho (A cmd, V meas) |",
+           "|---|---|---|---|---|---|---|"]
+    for k, name in (("pooled", "pooled"), ("within_prompt", "within prompt (prompt mean removed)")):
+        s = g["summary"][k]
+        out.append(f"| {name} | {fmt(s['valence_rho'])} | {fmt(s['valence_slope'])} | {fmt(s['arousal_rho'])} | "
+                   f"{fmt(s['arousal_slope'])} | {fmt(s['cross_vcmd_arousal_rho'])} | {fmt(s['cross_acmd_valence_rho'])} |")
+    out.append("| target (issue 5) | >= 0.90 | 0.8 .. 1.2 | >= 0.90 | 0.8 .. 1.2 | \\|rho\\| <= 0.1 | \\|rho\\| <= 0.1 |")
+    out += ["", "Per prompt:", "", "| prompt | mean V | V rho | V slope | mean A | A rho | A slope |", "|---|---|---|---|---|---|---|"]
+    for p in g["per_prompt"]:
+        out.append(f"| {p['prompt']} | {fmt(p['valence_mean'])} | {fmt(p['valence_rho'])} | {fmt(p['valence_slope'])} | "
+                   f"{fmt(p['arousal_mean'])} | {fmt(p['arousal_rho'])} | {fmt(p['arousal_slope'])} |")
+    out += ["", "### 60 s rollouts with edits", "",
+            "| seed | finite | clamped joint values | root z (m) | lowest sole z (m) | contact | slide mean / p95 (m/s) | jerk median / p95 / max (rad/s^3) |",
+            "|---|---|---|---|---|---|---|---|"]
+    for r in res["plausibility"]["runs"]:
+        out.append(f"| {r['seed']} | {'yes' if r['finite'] else 'NO'} | {r['clamped_joint_values']} of {r['joint_values']} | "
+                   f"{r['root_z_min']:.3f} .. {r['root_z_max']:.3f} | {r['lowest_sole_min']:+.3f} .. {r['lowest_sole_max']:+.3f} | "
+                   f"{100 * r['contact_fraction']:.0f} % | {r['slide_mean_mps']:.3f} / {r['slide_p95_mps']:.3f} | "
+                   f"{r['jerk_median']:.1f} / {r['jerk_p95']:.1f} / {r['jerk_max']:.0f} |")
+    if "reference" in res:
+        r = res["reference"]
+        out.append(f"| held-out corpus ({r['segments']} segments, {r['frames']} frames) | — | — | "
+                   f"{r['root_z_min']:.3f} .. {r['root_z_max']:.3f} | {r['lowest_sole_min']:+.3f} .. {r['lowest_sole_max']:+.3f} | "
+                   f"{100 * r['contact_fraction']:.0f} % | {r['slide_mean_mps']:.3f} / {r['slide_p95_mps']:.3f} | "
+                   f"{r['jerk_median']:.1f} / {r['jerk_p95']:.1f} / {r['jerk_max']:.0f} |")
+    s = res["speed"]
+    b = s["bench"]
+    out += ["", "### Speed (one thread)", "",
+            "| | min | median | max (ms per primitive) | floor (ms) | median / floor |", "|---|---|---|---|---|---|",
+            f"| `pamor generate` (this model) | {s['generate_ms'][0]:.1f} | {s['generate_ms'][1]:.1f} | {s['generate_ms'][2]:.1f} | "
+            f"{b['floor_ms']:.2f} | {s['generate_ratio_to_floor']:.2f} |",
+            f"| `pamor bench --preset {b['preset']}` (random weights) | {b['ms_per_primitive']['min']:.1f} | "
+            f"{b['ms_per_primitive']['median']:.1f} | {b['ms_per_primitive']['max']:.1f} | {b['floor_ms']:.2f} | "
+            f"{b['ms_per_primitive']['median'] / b['floor_ms']:.2f} |",
+            "", f"Read bandwidth in the same run: {b['read_bandwidth_gbs']:.1f} GB/s; weights streamed per primitive "
+            f"{b['weight_bytes_per_primitive'] / 1e6:.1f} MB."]
+    return "\n".join(out) + "\n"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(prog="python3 -m pamor_train.evaluate", description=__doc__,
+                                 formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--pamor", required=True, help="the pamor executable")
+    ap.add_argument("--model", required=True)
+    ap.add_argument("--corpus", required=True, help="for the held-out prompts")
+    ap.add_argument("--out", required=True)
+    ap.add_argument("--preset", default="small", help="for the bench beside it")
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--seeds", type=int, default=3)
+    ap.add_argument("--grid", type=int, default=7)
+    ap.add_argument("--seconds", type=float, default=4.0)
+    ap.add_argument("--skip", type=int, default=2, help="primitives not measured at the start of a rollout")
+    ap.add_argument("--prompts", type=int, default=0, help="only the first N prompts (quick runs)")
+    a = ap.parse_args(argv)
+    os.makedirs(a.out, exist_ok=True)
+    prompts = heldout_prompts(a.corpus)
+    if a.prompts:
+        prompts = prompts[:a.prompts]
+    with tempfile.TemporaryDirectory() as tmp:
+        res = {"args": vars(a), "prompts": prompts}
+        res["affect"] = affect_grid(a, prompts, tmp)
+        res["plausibility"] = plausibility(a, prompts, tmp)
+        res["reference"] = reference(a.corpus)
+        res["speed"] = speed(a)
+    tmp_json = os.path.join(a.out, "results.json.partial")
+    with open(tmp_json, "w", encoding="utf-8") as f:
+        json.dump(res, f, indent=1)
+    os.replace(tmp_json, os.path.join(a.out, "results.json"))
+    plot(res["affect"], os.path.join(a.out, "affect_control.png"))
+    md = markdown(res)
+    with open(os.path.join(a.out, "results.md"), "w", encoding="utf-8") as f:
+        f.write(md)
+    print(md)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
