@@ -59,8 +59,8 @@ TEST(WeightPrecision, TenPrimitiveRolloutDeviation) {
   for (auto p : {cli::Precision::bf16, cli::Precision::int8}) {
     const std::string dir = tmp + "/" + cli::precision_name(p);
     const std::size_t converted = cli::quantize_model_folder(fp32_dir, dir, p);
-    // MVAE: 10 layers x 4 matrices + 6 in/out; each prior: 4 x 4 + 6; text encoder: 4 x 4
-    EXPECT_EQ(converted, (10u * 4u + 6u) + 3u * (4u * 4u + 6u) + 4u * 4u);
+    // MVAE: 10 layers x 4 matrices + 6 in/out; each prior: 4 x 4 + 6; text encoder (2 layers): 2 x 4
+    EXPECT_EQ(converted, (10u * 4u + 6u) + 3u * (4u * 4u + 6u) + 2u * 4u);
     const Deviation d = compare(reference, rollout(dir));
     const bool isa = nn::linear_uses_isa_kernel(p == cli::Precision::bf16 ? nn::WeightFormat::bf16 : nn::WeightFormat::i8);
     std::printf("%s vs fp32 over 10 primitives (80 frames x 29 joints), %s: max %.4f rad, mean %.5f rad\n",
