@@ -1,10 +1,14 @@
 # Minimal programs to copy as templates. Each is built and run as a test, so none can rot.
-foreach(example forward_kinematics label_clip)
+foreach(example forward_kinematics label_clip robot_loop)
   add_executable(example_${example} ${example}.cpp)
   target_link_libraries(example_${example} PRIVATE pamor::core)
   pamor_target_warnings(example_${example})
 endforeach()
+pamor_target_simd(example_robot_loop)  # the neural core wants the host's vector ISA (PAMOR_NATIVE)
 add_test(NAME example_forward_kinematics COMMAND example_forward_kinematics)
 set_tests_properties(example_forward_kinematics PROPERTIES PASS_REGULAR_EXPRESSION "left wrist")
 add_test(NAME example_label_clip COMMAND example_label_clip ${PAMOR_ASSETS_DIR}/motions/g1-moves/B_HandsUp.csv 60)
 set_tests_properties(example_label_clip PROPERTIES PASS_REGULAR_EXPRESSION "primitive 0 ")
+add_test(NAME example_robot_loop COMMAND example_robot_loop ${PROJECT_SOURCE_DIR}/weights/pamor-small 4)
+set_tests_properties(example_robot_loop PROPERTIES PASS_REGULAR_EXPRESSION "primitive 9 +arousal \\+0\\.6 .* ok"
+  FAIL_REGULAR_EXPRESSION "non-finite")
