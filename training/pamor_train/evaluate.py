@@ -214,13 +214,11 @@ def reference(corpus_dir: str) -> dict:
             "jerk_p95": float(np.percentile(jk, 95)), "jerk_max": float(jk.max())}
 
 
-def speed(a) -> dict:
+def speed(a, tmp) -> dict:
     r = subprocess.run([a.pamor, "bench", "--preset", a.preset, "--threads", "1", "--primitives", "50", "--json"],
                        capture_output=True, text=True, check=True)
     bench = json.loads(r.stdout)
-    tmp_csv = tempfile.mktemp(suffix=".csv")
-    g = run_generate(a.pamor, a.model, "wave right hand", 0.5, 0.5, 1, 40.0, tmp_csv)
-    os.remove(tmp_csv)
+    g = run_generate(a.pamor, a.model, "wave right hand", 0.5, 0.5, 1, 40.0, os.path.join(tmp, "speed.csv"))
     return {"bench": bench, "generate_ms": g["ms"], "generate_ratio_to_floor": g["ms"][1] / bench["floor_ms"]}
 
 
@@ -334,7 +332,7 @@ def main(argv=None) -> int:
         res["affect"] = affect_grid(a, prompts, tmp)
         res["plausibility"] = plausibility(a, prompts, tmp)
         res["reference"] = reference(a.corpus)
-        res["speed"] = speed(a)
+        res["speed"] = speed(a, tmp)
     tmp_json = os.path.join(a.out, "results.json.partial")
     with open(tmp_json, "w", encoding="utf-8") as f:
         json.dump(res, f, indent=1)
