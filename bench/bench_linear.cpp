@@ -4,6 +4,9 @@
 //
 //   bench_linear [MiB of weights per format, default 256]
 //
+// Each shape runs twice: with the weights in torch's rows, and rearranged into the panels the
+// loader makes where the target has the panel kernels (linear_panels_avx512.hpp).
+//
 // "stream" cycles through distinct matrices totalling more than the last-level cache, as a
 // primitive does (2 GB of distinct weights per primitive at paper size): that is the number that
 // matters, and it is compared with the plain read bandwidth. "hot" re-runs one matrix that stays
@@ -73,7 +76,8 @@ double read_bandwidth(const float* p, std::size_t floats, int repeats, Stats& ou
 }
 
 template <std::size_t In, std::size_t Out>
-void bench_shape(nn::WeightFormat format, std::size_t budget_bytes, int repeats, double read_gbs) {
+void bench_shape(nn::WeightFormat format, bool panels, std::size_t budget_bytes, int repeats, double read_gbs) {
+  if (panels && !nn::panels_available(format, In, Out)) return;  // this build keeps these in rows
   constexpr std::size_t kRows = 10;
   const std::size_t elem = format == nn::WeightFormat::f32 ? 4 : format == nn::WeightFormat::bf16 ? 2 : 1;
   const std::size_t matrix_bytes = In * Out * elem;
@@ -93,6 +97,10 @@ void bench_shape(nn::WeightFormat format, std::size_t budget_bytes, int repeats,
     if (format == nn::WeightFormat::i8) {
       w.weight = w8.data.get() + m * In * Out;
       w.row_scale = scale.data.get();
+    }
+    if (panels) {  // what the loader does to a file's matrices
+      nn::pack_panels(format, In, Out, static_cast<unsigned char*>(const_cast<void*>(w.weight)));
+      w.layout = nn::WeightLayout::panels32;
     }
     layers.emplace_back(w);
   }
@@ -114,9 +122,9 @@ void bench_shape(nn::WeightFormat format, std::size_t budget_bytes, int repeats,
   }
   const Stats st = summarize(stream_us), hot = summarize(hot_us);
   const double mb = double(matrix_bytes) / 1e6;
-  std::printf("%-5s %4zu x %4zu (%5.2f MB, %3zu matrices)  stream us %7.1f / %7.1f / %7.1f  = %5.1f GB/s (%3.0f%% of read)"
+  std::printf("%-4s %-6s %4zu x %4zu (%5.2f MB, %3zu matrices)  stream us %7.1f / %7.1f / %7.1f  = %5.1f GB/s (%3.0f%% of read)"
               "   hot us %6.1f / %6.1f / %6.1f = %5.1f GB/s\n",
-              nn::weight_format_name(format), Out, In, mb, count, st.min, st.median, st.max, mb / st.median * 1e3,
+              nn::weight_format_name(format), panels ? "panels" : "rows", Out, In, mb, count, st.min, st.median, st.max, mb / st.median * 1e3,
               100.0 * mb / st.median * 1e3 / read_gbs, hot.min, hot.median, hot.max, mb / hot.median * 1e3);
   volatile float sink = y.data.get()[0];
   (void)sink;
@@ -139,11 +147,12 @@ int main(int argc, char** argv) {
     std::printf("read bandwidth (%zu MiB, xsimd sum): %.1f / %.1f / %.1f GB/s  [sink %g]\n", mib, read.min, read.median,
                 read.max, sink);
   }
-  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
-    bench_shape<512, 512>(format, budget, repeats, read.median);     // out_proj, time MLP
-    bench_shape<512, 1024>(format, budget, repeats, read.median);    // linear1: 512 -> 1024
-    bench_shape<1024, 512>(format, budget, repeats, read.median);    // linear2: 1024 -> 512
-    bench_shape<512, 1536>(format, budget, repeats, read.median);    // in_proj: 512 -> 3 x 512
-  }
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8})
+    for (bool panels : {false, true}) {  // torch's rows, then the panels the loader makes (where available)
+      bench_shape<512, 512>(format, panels, budget, repeats, read.median);     // out_proj, time MLP
+      bench_shape<512, 1024>(format, panels, budget, repeats, read.median);    // linear1: 512 -> 1024
+      bench_shape<1024, 512>(format, panels, budget, repeats, read.median);    // linear2: 1024 -> 512
+      bench_shape<512, 1536>(format, panels, budget, repeats, read.median);    // in_proj: 512 -> 3 x 512
+    }
   return 0;
 }

@@ -77,7 +77,7 @@ TYPED_TEST_SUITE(ModelParity, Presets);
 TYPED_TEST(ModelParity, MvaeEncoderAndDecoder) {
   using M = typename TestFixture::Motion;
   const Golden g(TestFixture::preset_name());
-  const io::SafeTensors f = io::SafeTensors::load(g.dir + "/mvae.safetensors");
+  io::SafeTensors f = io::SafeTensors::load(g.dir + "/mvae.safetensors");
   model::check_mvae_config<M>(f);
 
   auto enc = std::make_unique<model::MvaeEncoder<M>>(f);
@@ -121,14 +121,14 @@ TYPED_TEST(ModelParity, EachPriorConditionalAndUnconditional) {
     EXPECT_LT(relative_error(out, g(tr + "output"), 2 * kLatentDim), kTolerance) << name;
   };
   {
-    const io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
+    io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
     model::check_prior_config<M>(f, model::Condition::text);
     auto p = std::make_unique<model::TextPrior<M>>(f);
     check(*p, "text");
   }
   for (auto c : {model::Condition::valence, model::Condition::arousal}) {
     const std::string name = model::condition_name(c);
-    const io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_" + name + ".safetensors");
+    io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_" + name + ".safetensors");
     model::check_prior_config<M>(f, c);
     auto p = std::make_unique<model::ScalarPrior<M>>(f);
     check(*p, name);
@@ -138,7 +138,7 @@ TYPED_TEST(ModelParity, EachPriorConditionalAndUnconditional) {
 TYPED_TEST(ModelParity, TextEncoder) {
   using T = typename TestFixture::Text;
   const Golden g(TestFixture::preset_name());
-  const io::SafeTensors f = io::SafeTensors::load(g.dir + "/text_encoder.safetensors");
+  io::SafeTensors f = io::SafeTensors::load(g.dir + "/text_encoder.safetensors");
   model::check_text_encoder_config<T>(f);
   auto enc = std::make_unique<model::TextEncoder<T>>(f);
   auto scratch = std::make_unique<typename model::TextEncoder<T>::Scratch>();
@@ -181,7 +181,7 @@ TEST(TextEncoderCompact, MatchesTheReferenceAndChecksTheMap) {
   using T = model::TinyPreset::Text;
   const Golden g("tiny-compact");
   const std::string path = g.dir + "/text_encoder.safetensors";
-  const io::SafeTensors f = io::SafeTensors::load(path);
+  io::SafeTensors f = io::SafeTensors::load(path);
   const std::size_t rows = f.tensor<float>("token_embedding.weight").shape[0];
   EXPECT_LT(rows, 64u);  // the two prompts' tokens, start/end/padding and the unknown row
   auto enc = std::make_unique<model::TextEncoder<T>>(f);
@@ -205,7 +205,7 @@ TEST(TextEncoderCompact, MatchesTheReferenceAndChecksTheMap) {
   const std::size_t at = 8 + std::size_t(header) + f.info("token_map").begin + 4 * 320;  // token_map[320]
   const std::int32_t past = std::int32_t(rows);
   std::memcpy(&bytes[at], &past, 4);
-  const io::SafeTensors bad = io::SafeTensors::from_bytes(bytes.data(), bytes.size(), "bad.safetensors");
+  io::SafeTensors bad = io::SafeTensors::from_bytes(bytes.data(), bytes.size(), "bad.safetensors");
   try {
     model::TextEncoder<T> e(bad);
     ADD_FAILURE() << "a token_map value past the table was accepted";
@@ -216,7 +216,7 @@ TEST(TextEncoderCompact, MatchesTheReferenceAndChecksTheMap) {
 
 TYPED_TEST(ModelParity, ScheduleFromAlphasCumprod) {
   const Golden g(TestFixture::preset_name());
-  const io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
+  io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
   const auto abar = f.tensor<double>("diffusion.alphas_cumprod");
   const auto s = diffusion::RespacedSchedule::from_alphas_cumprod(abar.data, abar.numel, f.source());
   const std::int64_t* ts = g.file.tensor<std::int64_t>("schedule.timesteps").data;
@@ -234,10 +234,10 @@ TYPED_TEST(ModelParity, ScheduleFromAlphasCumprod) {
 // become the next history.
 template <class Motion>
 void check_rollout(const Golden& g, const std::string& prefix, const diffusion::Guidance& guidance, std::size_t primitives) {
-  const io::SafeTensors mvae_file = io::SafeTensors::load(g.dir + "/mvae.safetensors");
-  const io::SafeTensors text_file = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
-  const io::SafeTensors valence_file = io::SafeTensors::load(g.dir + "/prior_valence.safetensors");
-  const io::SafeTensors arousal_file = io::SafeTensors::load(g.dir + "/prior_arousal.safetensors");
+  io::SafeTensors mvae_file = io::SafeTensors::load(g.dir + "/mvae.safetensors");
+  io::SafeTensors text_file = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
+  io::SafeTensors valence_file = io::SafeTensors::load(g.dir + "/prior_valence.safetensors");
+  io::SafeTensors arousal_file = io::SafeTensors::load(g.dir + "/prior_arousal.safetensors");
   auto decoder = std::make_unique<model::MvaeDecoder<Motion>>(mvae_file);
   const model::FeatureNormalizer norm(mvae_file);
   auto text = std::make_unique<model::TextPrior<Motion>>(text_file);
@@ -319,9 +319,9 @@ TEST(PaperPresetParity, OneComposedDenoisingStep) {
   const std::string dir = std::string(PAMOR_GOLDEN_DIR) + "/paper-step";
   const io::SafeTensors g = io::SafeTensors::load(dir + "/step-golden.safetensors");
   auto G = [&](const char* name) { return g.tensor<double>(name).data; };
-  const io::SafeTensors text_file = io::SafeTensors::load(dir + "/prior_text.safetensors");
-  const io::SafeTensors valence_file = io::SafeTensors::load(dir + "/prior_valence.safetensors");
-  const io::SafeTensors arousal_file = io::SafeTensors::load(dir + "/prior_arousal.safetensors");
+  io::SafeTensors text_file = io::SafeTensors::load(dir + "/prior_text.safetensors");
+  io::SafeTensors valence_file = io::SafeTensors::load(dir + "/prior_valence.safetensors");
+  io::SafeTensors arousal_file = io::SafeTensors::load(dir + "/prior_arousal.safetensors");
   model::check_prior_config<Motion>(text_file, model::Condition::text);
   auto text = std::make_unique<model::TextPrior<Motion>>(text_file);
   auto valence = std::make_unique<model::ScalarPrior<Motion>>(valence_file);
@@ -374,7 +374,7 @@ TEST(ClipViTB32, ConvertedCheckpointThroughTokenizerAndEncoder) {
   using Text = model::PaperPreset::Text;
   const std::string dir = std::string(PAMOR_GOLDEN_DIR) + "/clip";
   const io::SafeTensors g = io::SafeTensors::load(dir + "/clip-golden.safetensors");
-  const io::SafeTensors f = io::SafeTensors::load(dir + "/text_encoder.safetensors");
+  io::SafeTensors f = io::SafeTensors::load(dir + "/text_encoder.safetensors");
   model::check_text_encoder_config<Text>(f);
   auto enc = std::make_unique<model::TextEncoder<Text>>(f);
   auto scratch = std::make_unique<model::TextEncoder<Text>::Scratch>();

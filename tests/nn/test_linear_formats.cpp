@@ -23,6 +23,7 @@
 
 #include "golden.hpp"
 #include "pamor/nn/linear.hpp"
+#include "pamor/io/safetensors_writer.hpp"
 #include "pamor/nn/load_weights.hpp"
 #include "pamor/nn/thread_pool.hpp"
 
@@ -116,7 +117,7 @@ bool all_finite(const std::vector<float>& v) {
 }
 
 template <std::size_t Rows, std::size_t In, std::size_t Out>
-void check_golden_formats(const pamor::io::SafeTensors& f, const std::string& tag) {
+void check_golden_formats(pamor::io::SafeTensors& f, const std::string& tag) {
   nn::FixedMatrix<Rows, In> x;
   nn::FixedMatrix<Rows, Out> y;
   golden::copy_tensor(f, tag + ".input", x.data(), x.kSize);
@@ -138,7 +139,7 @@ void check_golden_formats(const pamor::io::SafeTensors& f, const std::string& ta
 }
 
 TEST(LinearFormats, GoldenBf16AndInt8) {
-  const auto f = golden::open("linear.safetensors");
+  auto f = golden::open("linear.safetensors");
   check_golden_formats<10, 69, 40>(f, "a");
   check_golden_formats<11, 160, 24>(f, "b");
   check_golden_formats<2, 1, 16>(f, "c");
@@ -310,6 +311,140 @@ TEST(LinearFormats, ThreadsGiveTheSameBits) {
     check_threads_bit_identical<8, 512, 69>(pool, 15);     // an odd output count
     check_threads_bit_identical<77, 256, 1024>(pool, 16);  // several row groups (text encoder)
     check_threads_bit_identical<2, 69, 512>(pool, 17);     // too small to split: the serial path
+  }
+}
+
+// --- weights rearranged into panels (linear_panels_avx512.hpp) ------------------------------------
+
+std::size_t element_bytes(nn::WeightFormat f) { return f == nn::WeightFormat::f32 ? 4 : f == nn::WeightFormat::bf16 ? 2 : 1; }
+
+/// A row-major matrix copied and rearranged into panels: the view a loader would hand out.
+struct PanelCopy {
+  std::vector<unsigned char> bytes;
+  nn::LinearWeights view;
+  PanelCopy(const nn::LinearWeights& rows, std::size_t in, std::size_t out) : view(rows) {
+    const auto* b = static_cast<const unsigned char*>(rows.weight);
+    bytes.assign(b, b + in * out * element_bytes(rows.format));
+    nn::pack_panels(rows.format, in, out, bytes.data());
+    view.weight = bytes.data();
+    view.layout = nn::WeightLayout::panels32;
+  }
+};
+
+// The layout is the one the header documents, element by element (independent index arithmetic).
+TEST(LinearPanels, LayoutIsTheDocumentedOne) {
+  constexpr std::size_t kIn = 12, kOut = 64;
+  const RandomLinear lin(kIn, kOut, 40);
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+    const std::size_t g = nn::panel_group(format), e = element_bytes(format);
+    const PanelCopy packed(lin.view(format), kIn, kOut);
+    const auto* rows = static_cast<const unsigned char*>(lin.view(format).weight);
+    std::size_t wrong = 0;
+    for (std::size_t o = 0; o < kOut; ++o)
+      for (std::size_t i = 0; i < kIn; ++i) {
+        const std::size_t p = o / 32, j = o % 32, grp = i / g, k = i % g;
+        const unsigned char* got = packed.bytes.data() + (((p * (kIn / g) + grp) * 32 + j) * g + k) * e;
+        const unsigned char* want = rows + (o * kIn + i) * e;
+        if (format == nn::WeightFormat::i8) wrong += got[0] != static_cast<unsigned char>(static_cast<std::int8_t>(want[0]) + 128);
+        else wrong += std::memcmp(got, want, e) != 0;
+      }
+    EXPECT_EQ(wrong, 0u) << nn::weight_format_name(format);
+  }
+}
+
+template <std::size_t Rows, std::size_t In, std::size_t Out> void check_panels(std::uint32_t seed) {
+  static_assert(Out % 32 == 0);
+  const RandomLinear lin(In, Out, seed);
+  std::vector<float> x(Rows * In), y(Rows * Out), serial(Rows * Out);
+  std::mt19937 gen(seed + 1);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (float& v : x) v = normal(gen);
+  nn::ThreadPool pool(3);
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+    if (!nn::panels_available(format, In, Out)) continue;  // stays in rows on this build (checked below)
+    const auto rows = lin.view(format);
+    const PanelCopy packed(rows, In, Out);
+    std::fill(y.begin(), y.end(), 0.0f);
+    nn::Linear<In, Out>(packed.view).template forward<Rows>(x.data(), y.data());
+    EXPECT_TRUE(all_finite(y));
+    // The same numbers the row kernel's rule gives (rounded / quantised inputs for bf16 / int8).
+    EXPECT_LE(relative_error(y.data(), kernel_reference(rows, x.data(), Rows, In, Out).data(), y.size()), 1e-5)
+        << "panels " << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
+    // Split over a pool: the same bits.
+    serial = y;
+    std::fill(y.begin(), y.end(), -1.0f);
+    nn::Linear<In, Out>(packed.view, "pooled", &pool).template forward<Rows>(x.data(), y.data());
+    EXPECT_EQ(std::memcmp(serial.data(), y.data(), y.size() * sizeof(float)), 0)
+        << "panels " << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format) << " on 3 threads";
+  }
+}
+
+TEST(LinearPanels, MatchTheReferenceAtTheModelsShapes) {
+  check_panels<10, 512, 1536>(50);  // in_proj
+  check_panels<10, 1024, 512>(51);  // linear2
+  check_panels<11, 512, 1024>(52);  // the decoder's 11 rows: blocks of 6 + 5
+  check_panels<1, 512, 512>(53);    // the timestep MLP
+  check_panels<2, 68, 512>(54);     // history frames (69 inputs stay in rows: checked below)
+  check_panels<77, 256, 1024>(55);  // a CLIP sequence: several row groups
+  check_panels<3, 130, 64>(56);     // 130 inputs: fp32 and bf16 groups fit, int8's quads do not
+  check_panels<7, 1, 32>(57);       // one input: fp32 only
+}
+
+// Which matrices are rearranged: only whole panels and whole input groups, and only where the
+// kernels exist (printed, so the log shows whether panels were tested on this machine).
+TEST(LinearPanels, AvailableExactlyWhereTheKernelsAre) {
+  std::printf("panels: fp32 %s, bf16 %s, int8 %s\n", nn::panel_kernel_for(nn::WeightFormat::f32) ? "yes" : "no",
+              nn::panel_kernel_for(nn::WeightFormat::bf16) ? "yes" : "no", nn::panel_kernel_for(nn::WeightFormat::i8) ? "yes" : "no");
+#if defined(__AVX512F__) && defined(__AVX512BW__) && (defined(__GNUC__) || defined(__clang__))
+  EXPECT_TRUE(nn::panel_kernel_for(nn::WeightFormat::f32));
+  EXPECT_EQ(nn::panel_kernel_for(nn::WeightFormat::bf16), nn::linear_uses_isa_kernel(nn::WeightFormat::bf16));
+  EXPECT_EQ(nn::panel_kernel_for(nn::WeightFormat::i8), nn::linear_uses_isa_kernel(nn::WeightFormat::i8));
+#else
+  EXPECT_FALSE(nn::panel_kernel_for(nn::WeightFormat::f32));
+#endif
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+    EXPECT_FALSE(nn::panels_available(format, 512, 69));  // the decoder head: not whole panels
+    EXPECT_FALSE(nn::panels_available(format, 512, 16));
+    EXPECT_EQ(nn::panels_available(format, 512, 512), nn::panel_kernel_for(format));
+  }
+  EXPECT_FALSE(nn::panels_available(nn::WeightFormat::i8, 69, 512));
+  EXPECT_FALSE(nn::panels_available(nn::WeightFormat::bf16, 69, 512));
+  EXPECT_EQ(nn::panels_available(nn::WeightFormat::f32, 69, 512), nn::panel_kernel_for(nn::WeightFormat::f32));
+}
+
+// The loader rearranges a file's Linear in place, once: a second layer bound to the same file
+// gets the same panels, the tensor's typed access is refused, and the results are the rows'.
+TEST(LinearPanels, LoaderRearrangesInPlaceOnce) {
+  constexpr std::size_t kIn = 64, kOut = 96, kRows = 5;
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+    const RandomLinear lin(kIn, kOut, 60);
+    const auto rows = lin.view(format);
+    pamor::io::SafeTensorsWriter writer;
+    const pamor::io::Dtype dtype = format == nn::WeightFormat::f32    ? pamor::io::Dtype::F32
+                                   : format == nn::WeightFormat::bf16 ? pamor::io::Dtype::BF16
+                                                                      : pamor::io::Dtype::I8;
+    writer.add("l.weight", dtype, {kOut, kIn}, rows.weight);
+    writer.add_f32("l.bias", {kOut}, lin.bias);
+    if (format == nn::WeightFormat::i8) writer.add_f32("l.weight_scale", {kOut}, lin.scale);
+    const auto image = writer.bytes();
+    auto f = pamor::io::SafeTensors::from_bytes(image.data(), image.size(), "panels.safetensors");
+    const auto a = nn::linear_weights<kIn, kOut>(f, "l");
+    const auto b = nn::linear_weights<kIn, kOut>(f, "l");
+    EXPECT_EQ(a.weight, b.weight);
+    std::vector<float> x(kRows * kIn), y(kRows * kOut);
+    std::mt19937 gen(61);
+    std::normal_distribution<float> normal(0.0f, 1.0f);
+    for (float& v : x) v = normal(gen);
+    nn::Linear<kIn, kOut>(b).forward<kRows>(x.data(), y.data());
+    EXPECT_LE(relative_error(y.data(), kernel_reference(rows, x.data(), kRows, kIn, kOut).data(), y.size()), 1e-5)
+        << nn::weight_format_name(format);
+    if (nn::panels_available(format, kIn, kOut)) {
+      EXPECT_EQ(a.layout, nn::WeightLayout::panels32);
+      EXPECT_THROW((void)f.tensor<float>("l.weight"), pamor::Error);
+      EXPECT_THROW((nn::linear_weights<kIn / 2, kOut * 2>(f, "l")), pamor::Error);  // wrong shape, still named
+    } else {
+      EXPECT_EQ(a.layout, nn::WeightLayout::rows);
+    }
   }
 }
 

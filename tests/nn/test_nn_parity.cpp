@@ -17,7 +17,7 @@ using golden::kTolerance;
 using golden::relative_error;
 
 template <std::size_t Rows, std::size_t In, std::size_t Out>
-void check_linear(const pamor::io::SafeTensors& f, const std::string& tag) {
+void check_linear(pamor::io::SafeTensors& f, const std::string& tag) {
   nn::Linear<In, Out> linear(nn::linear_weights<In, Out>(f, tag));
   nn::FixedMatrix<Rows, In> x;
   nn::FixedMatrix<Rows, Out> y;
@@ -27,14 +27,14 @@ void check_linear(const pamor::io::SafeTensors& f, const std::string& tag) {
 }
 
 TEST(NnParity, Linear) {
-  const auto f = golden::open("linear.safetensors");
+  auto f = golden::open("linear.safetensors");
   check_linear<10, 69, 40>(f, "a");
   check_linear<11, 160, 24>(f, "b");
   check_linear<2, 1, 16>(f, "c");
 }
 
 TEST(NnParity, Activations) {
-  const auto f = golden::open("activations.safetensors");
+  auto f = golden::open("activations.safetensors");
   const auto input = f.tensor<float>("input");
   const std::size_t n = input.numel;
   struct Case { const char* name; void (*fn)(float*, std::size_t); };
@@ -50,7 +50,7 @@ TEST(NnParity, Activations) {
 }
 
 TEST(NnParity, LayerNorm) {
-  const auto f = golden::open("layer_norm.safetensors");
+  auto f = golden::open("layer_norm.safetensors");
   nn::LayerNorm<48> norm(nn::layer_norm_weights<48>(f, "norm"));
   nn::FixedMatrix<6, 48> x, y;
   golden::copy_tensor(f, "input", x.data(), x.kSize);
@@ -61,7 +61,7 @@ TEST(NnParity, LayerNorm) {
 }
 
 TEST(NnParity, MultiheadAttention) {
-  const auto f = golden::open("attention.safetensors");
+  auto f = golden::open("attention.safetensors");
   const auto w = nn::attention_weights<32>(f, "attn");
   nn::SelfAttention<2, 5, 32, 4> plain(w);
   nn::SelfAttention<2, 5, 32, 4, nn::AttentionMask::causal> causal(w);
@@ -78,7 +78,7 @@ TEST(NnParity, MultiheadAttention) {
 
 TEST(NnParity, PostNormEncoderLayer) {
   using Shape = nn::LayerShape<2, 11, 32, 4, 64>;
-  const auto f = golden::open("encoder_post.safetensors");
+  auto f = golden::open("encoder_post.safetensors");
   nn::PostNormEncoderLayer<Shape> layer(nn::torch_encoder_layer_weights<32, 64>(f, "layer"));
   auto scratch = std::make_unique<nn::TransformerScratch<Shape>>();
   nn::FixedMatrix<Shape::kRows, 32> x;
@@ -89,7 +89,7 @@ TEST(NnParity, PostNormEncoderLayer) {
 
 TEST(NnParity, PreNormEncoderLayer) {
   using Shape = nn::LayerShape<2, 5, 32, 4, 64>;
-  const auto f = golden::open("encoder_pre.safetensors");
+  auto f = golden::open("encoder_pre.safetensors");
   nn::PreNormEncoderLayer<Shape> layer(nn::torch_encoder_layer_weights<32, 64>(f, "layer"));
   nn::TransformerScratch<Shape> scratch;
   nn::FixedMatrix<Shape::kRows, 32> x;
@@ -100,7 +100,7 @@ TEST(NnParity, PreNormEncoderLayer) {
 
 TEST(NnParity, ClipResidualBlock) {
   using Shape = nn::LayerShape<1, 8, 32, 4, 128>;
-  const auto f = golden::open("clip_block.safetensors");
+  auto f = golden::open("clip_block.safetensors");
   nn::ClipResidualBlock<Shape> block(nn::clip_block_weights<32, 128>(f, "block"));
   nn::TransformerScratch<Shape> scratch;
   nn::FixedMatrix<Shape::kRows, 32> x;
@@ -112,7 +112,7 @@ TEST(NnParity, ClipResidualBlock) {
 TEST(NnParity, StackOfLayersWithTheirOwnWeights) {
   using Shape = nn::LayerShape<2, 5, 32, 4, 64>;
   using Layer = nn::PreNormEncoderLayer<Shape>;
-  const auto f = golden::open("encoder_stack.safetensors");
+  auto f = golden::open("encoder_stack.safetensors");
   std::array<Layer, 3> layers;
   for (std::size_t i = 0; i < 3; ++i)
     layers[i] = Layer(nn::torch_encoder_layer_weights<32, 64>(f, "layers." + std::to_string(i)));
@@ -134,7 +134,7 @@ TEST(NnParity, StackOfLayersWithTheirOwnWeights) {
 }
 
 TEST(NnParity, TimestepEmbeddingAndMlp) {
-  const auto f = golden::open("timestep.safetensors");
+  auto f = golden::open("timestep.safetensors");
   const auto steps = f.tensor<std::int64_t>("steps");
   const float* embeddings = golden::expect_floats(f, "embedding", steps.numel * 32);
   const float* outputs = golden::expect_floats(f, "output", steps.numel * 32);

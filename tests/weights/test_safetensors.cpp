@@ -12,6 +12,7 @@
 #include <iterator>
 #include <random>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pamor/io/safetensors.hpp"
@@ -150,6 +151,42 @@ TEST(SafeTensors, HandBuiltValidFileLoads) {
   EXPECT_EQ(f.tensor<float>("w", {2})[1], -2.0f);
   // No tensors at all, only metadata, is a valid (empty) file.
   EXPECT_EQ(load(make_file(R"({"__metadata__":{"a":"b"}})", {})).size(), 0u);
+}
+
+// A kernel's in-place reordering: done once per tag, refused for tag 0 or a second tag, and the
+// tensor's typed access (which would read the new order as the file's) refused afterwards.
+TEST(SafeTensors, RearrangeRunsOnceAndHidesTheFileOrder) {
+  SafeTensors f = load(make_file(R"({"w":{"dtype":"F32","shape":[2],"data_offsets":[0,8]},"v":{"dtype":"F32","shape":[1],"data_offsets":[8,12]}})",
+                                 floats({1.0f, -2.0f, 5.0f})));
+  int calls = 0;
+  auto swap_two = [&calls](unsigned char* bytes, std::size_t size) {
+    ++calls;
+    ASSERT_EQ(size, 8u);
+    for (std::size_t i = 0; i < 4; ++i) std::swap(bytes[i], bytes[4 + i]);
+  };
+  EXPECT_THROW(f.rearrange("w", 0, swap_two), pamor::Error);
+  EXPECT_THROW(f.rearrange("missing", 7, swap_two), pamor::Error);
+  const unsigned char* p = f.rearrange("w", 7, swap_two);
+  EXPECT_EQ(f.rearrange("w", 7, swap_two), p);  // already in layout 7: not swapped back
+  EXPECT_EQ(calls, 1);
+  EXPECT_EQ(f.info("w").layout, 7u);
+  float first;
+  std::memcpy(&first, p, 4);
+  EXPECT_EQ(first, -2.0f);
+  try {
+    f.rearrange("w", 8, swap_two);
+    ADD_FAILURE() << "a second layout was accepted";
+  } catch (const pamor::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("already rearranged"), std::string::npos) << e.what();
+  }
+  try {
+    (void)f.tensor<float>("w");
+    ADD_FAILURE() << "typed access to a rearranged tensor";
+  } catch (const pamor::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("'w'"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("rearranged"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(f.tensor<float>("v", {1})[0], 5.0f);  // the neighbour is untouched
 }
 
 TEST(SafeTensors, RejectsBadLengths) {

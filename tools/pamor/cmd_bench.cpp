@@ -107,8 +107,8 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
   // The pool is started before the models that point at it; 1 thread means no pool at all.
   std::unique_ptr<nn::ThreadPool> pool = threads > 1 ? std::make_unique<nn::ThreadPool>(threads) : nullptr;
   RandomModelBuilder<Motion> build(20261214, precision);
-  const io::SafeTensors text_file = build.prior("text"), valence_file = build.prior("valence"),
-                        arousal_file = build.prior("arousal"), mvae_file = build.decoder();
+  io::SafeTensors text_file = build.prior("text"), valence_file = build.prior("valence"),
+                  arousal_file = build.prior("arousal"), mvae_file = build.decoder();
   auto text = std::make_unique<model::TextPrior<Motion>>(text_file, pool.get());
   auto valence = std::make_unique<model::ScalarPrior<Motion>>(valence_file, pool.get());
   auto arousal = std::make_unique<model::ScalarPrior<Motion>>(arousal_file, pool.get());

@@ -5,6 +5,7 @@
 //   const float* w = file.tensor<float>("decoder.out.weight", {69, 512});   // dtype and shape checked
 //   auto any = file.tensor<float>("stats.mean");                            // TensorRef: data + shape
 //   file.names();  file.info(name);  file.bytes(name);  file.metadata("config");  file.find_metadata("fps");
+//   file.rearrange(name, layout, fn);     // the loader's in-place reordering for a kernel (nn/load_weights.hpp)
 //
 // The file is untrusted input and is validated completely before anything is used: the length
 // (present, <= 64 MiB, inside the file), the header (JSON object; `__metadata__` maps strings to
@@ -89,6 +90,7 @@ struct TensorInfo {
   std::size_t numel = 1;
   std::size_t begin = 0;  ///< byte offsets inside the data section
   std::size_t end = 0;
+  std::uint32_t layout = 0;  ///< 0: the file's order; else rearranged in memory (SafeTensors::rearrange)
 };
 
 template <class T> struct TensorRef {
@@ -163,11 +165,15 @@ class SafeTensors {
   }
 
   /// The raw little-endian bytes of a tensor of any dtype (info(name) gives the size).
+  /// The raw bytes as they are in memory: the file's, unless rearrange() reordered them.
   const unsigned char* bytes(std::string_view name) const { return data_.get() + info(name).begin; }
 
-  /// Typed view of any shape; throws unless the tensor exists with T's dtype.
+  /// Typed view of any shape; throws unless the tensor exists with T's dtype in the file's order.
   template <class T> TensorRef<T> tensor(std::string_view name) const {
     const TensorInfo& t = info(name);
+    if (t.layout != 0)
+      throw Error(where(t) + "was rearranged in memory for the kernels (layout " + std::to_string(t.layout) +
+                  "); its file order is no longer available");
     if (t.dtype != DtypeOf<T>::value)
       throw Error(where(t) + "dtype " + dtype_name(t.dtype) + ", expected " + dtype_name(DtypeOf<T>::value));
     return {reinterpret_cast<const T*>(data_.get() + t.begin), t.shape, t.numel};
@@ -180,6 +186,25 @@ class SafeTensors {
       throw Error(where(info(name)) + "shape " + shape_string(ref.shape) + ", expected " +
                   shape_string(std::vector<std::size_t>(shape)));
     return ref.data;
+  }
+
+  /// Puts a tensor's bytes, in place, in an order a kernel prefers (`layout`, a nonzero tag the
+  /// caller defines, e.g. nn::kPanelLayoutTag): calls rearrange(bytes, size) the first time and
+  /// records the layout; later calls with the same layout only return the bytes, another layout
+  /// throws. Typed access (tensor<T>) refuses the tensor from then on. Load time, one thread.
+  template <class F> const unsigned char* rearrange(std::string_view name, std::uint32_t layout, F&& rearrange_bytes) {
+    auto it = tensors_.find(name);
+    if (it == tensors_.end()) throw Error(source_ + ": no tensor named '" + std::string(name) + "'");
+    TensorInfo& t = it->second;
+    if (layout == 0) throw Error(where(t) + "layout 0 is the file's order, not a rearrangement");
+    if (t.layout != layout) {
+      if (t.layout != 0)
+        throw Error(where(t) + "already rearranged into layout " + std::to_string(t.layout) + ", asked for " +
+                    std::to_string(layout));
+      rearrange_bytes(data_.get() + t.begin, t.end - t.begin);
+      t.layout = layout;
+    }
+    return data_.get() + t.begin;
   }
 
   const std::vector<std::pair<std::string, std::string>>& metadata() const noexcept { return metadata_; }

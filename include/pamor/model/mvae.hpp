@@ -69,7 +69,7 @@ template <class Motion> class MvaeDecoder {
 
   MvaeDecoder() = default;
   /// `pool` (optional, must outlive the decoder) lends its threads to the big Linears.
-  explicit MvaeDecoder(const io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
+  explicit MvaeDecoder(io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
       : latent_in_(nn::linear_weights<kLatentDim, kWidth>(f, "decoder.latent_in"), "decoder.latent_in", pool),
         history_in_(nn::linear_weights<kFeatures, kWidth>(f, "decoder.history_in"), "decoder.history_in", pool),
         frame_out_(nn::linear_weights<kWidth, kFeatures>(f, "decoder.frame_out"), "decoder.frame_out", pool),
@@ -119,7 +119,7 @@ template <class Motion> class MvaeEncoder {
   };
 
   MvaeEncoder() = default;
-  explicit MvaeEncoder(const io::SafeTensors& f)
+  explicit MvaeEncoder(io::SafeTensors& f)
       : frame_in_(nn::linear_weights<kFeatures, kWidth>(f, "encoder.frame_in"), "encoder.frame_in"),
         mu_out_(nn::linear_weights<kWidth, kLatentDim>(f, "encoder.mu_out"), "encoder.mu_out"),
         logvar_out_(nn::linear_weights<kWidth, kLatentDim>(f, "encoder.logvar_out"), "encoder.logvar_out"),

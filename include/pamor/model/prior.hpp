@@ -50,7 +50,7 @@ template <class Motion, std::size_t CondDim> class Prior {
 
   Prior() = default;
   /// `pool` (optional, must outlive the prior) lends its threads to the big Linears.
-  explicit Prior(const io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
+  explicit Prior(io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
       : cond_in_(nn::linear_weights<CondDim, kWidth>(f, "cond_in"), "cond_in", pool),
         time_(nn::TimestepMlpWeights{nn::linear_weights<kWidth, kWidth>(f, "time_in"),
                                      nn::linear_weights<kWidth, kWidth>(f, "time_out")},

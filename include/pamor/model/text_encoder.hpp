@@ -35,7 +35,7 @@ template <class Text> class TextEncoder {
 
   TextEncoder() = default;
   /// `pool` (optional, must outlive the encoder) lends its threads to the big Linears.
-  explicit TextEncoder(const io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
+  explicit TextEncoder(io::SafeTensors& f, nn::ThreadPool* pool = nullptr)
       : positions_(f.tensor<float>("positional_embedding", {kContext, kWidth})),
         ln_final_(nn::layer_norm_weights<kWidth>(f, "ln_final"), "ln_final"),
         projection_t_(kTextEmbedDim * kWidth) {

@@ -53,7 +53,12 @@
 #define PAMOR_NN_BF16DOT512 1
 #endif
 
-#if defined(PAMOR_NN_VNNI512) || defined(PAMOR_NN_BF16DOT512)
+// The shared helpers below, and the fp32 panel kernel (linear_panels_avx512.hpp), need AVX-512F/BW.
+#if !defined(PAMOR_NN_PORTABLE_ONLY) && defined(__AVX512F__) && defined(__AVX512BW__)
+#define PAMOR_NN_KERNELS512 1
+#endif
+
+#if defined(PAMOR_NN_KERNELS512)
 PAMOR_SIMD_BEGIN
 namespace pamor::nn::avx512 {
 

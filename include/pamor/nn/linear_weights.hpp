@@ -1,5 +1,7 @@
 // A Linear layer's parameters as the kernels see them: views into loaded memory, in one of three
-// storage formats (linear_kernel.hpp explains how each is multiplied).
+// storage formats (linear_kernel.hpp explains how each is multiplied) and one of two layouts:
+// torch's rows, or the panels the loader rearranges them into where the target has the AVX-512
+// panel kernels (linear_panels_avx512.hpp).
 #pragma once
 
 #include <cstdint>
@@ -17,10 +19,17 @@ inline const char* weight_format_name(WeightFormat f) noexcept {
   return "?";
 }
 
+/// How the weight matrix's elements are ordered in memory.
+enum class WeightLayout : std::uint8_t {
+  rows,      ///< torch's [out, in], row-major (as in the file)
+  panels32,  ///< panels of 32 outputs (linear_panels_avx512.hpp); int8 stored as unsigned w + 128
+};
+
 /// A Linear layer's parameters as views into loaded memory (nothing is owned or copied).
 struct LinearWeights {
   WeightFormat format = WeightFormat::f32;
-  const void* weight = nullptr;       ///< [out, in] row-major: float, uint16_t (bf16 bits) or int8_t
+  WeightLayout layout = WeightLayout::rows;
+  const void* weight = nullptr;       ///< float, uint16_t (bf16 bits) or int8_t (uint8_t in panels)
   const float* row_scale = nullptr;   ///< [out], i8 only
   const float* bias = nullptr;        ///< [out], or nullptr for no bias
 };

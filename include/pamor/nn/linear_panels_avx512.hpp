@@ -1,0 +1,298 @@
+// Linear weights rearranged at load time into panels of 32 outputs, and the AVX-512 kernels that
+// stream them. Where these exist the loader (load_weights.hpp) rearranges every Linear it can, in
+// place in the file's buffer, so the weights still take their file size in memory.
+//
+//   panels_available(format, in, out)                      whether a matrix of this shape can use them
+//   pack_panels(format, in, out, bytes)                     [out, in] rows -> panels, in place (load time)
+//   avx512::linear_panels<Rows, In, Out>(weights, x, y, pool)   the product, like linear_forward
+//
+// Why: in torch's [out, in] rows every output is a dot product along a row, so each block of
+// 2 outputs x 10 input rows ends in 20 horizontal sums and 20 scalar stores, and the DRAM stream is
+// two interleaved rows. In panels one weight vector holds 16 outputs, each input element is
+// broadcast to a register, and a 32-output panel accumulates in 2 x 10 registers that are stored
+// as they are: no horizontal sums, one purely sequential weight stream, so a prefetch far ahead of
+// it keeps the memory busy while the multiplies run (bench/bench_linear: fp32 18 -> 26 GB/s,
+// int8 12 -> 25 GB/s against a 27 GB/s read bandwidth, 10 rows).
+//
+// Layout: panel p holds outputs [32p, 32p + 32); inside it, groups of G consecutive inputs
+// (G = 1 fp32, 2 bf16, 4 int8), each group 32 outputs x G elements, output-major:
+//
+//   packed[((p * (In / G) + g) * 32 + j) * G + k] = W[32 p + j][G g + k]
+//
+// so a 64-byte vector is 16 outputs' G inputs, exactly the operand of vfmadd (G = 1), vdpbf16ps
+// (G = 2, pairs) and vpdpbusd (G = 4, quads), against one input group broadcast to every lane.
+// int8 is stored as w + 128 (an unsigned byte: vpdpbusd's unsigned operand), and the inputs,
+// quantised per row as in linear_kernel_avx512.hpp, are the signed one; the 128 * sum(q) this adds
+// is subtracted as there. The arithmetic of every output is the same as the row kernels' (fp32:
+// a sequential sum; int8: exact integer dot products), only the order of the fp32 additions differs.
+// Shapes with Out % 32 != 0 or In % G != 0 stay in rows.
+//
+// The accumulating instructions are written as one-line inline asm: GCC 12 spills half of the
+// 20 vpdpbusd / vdpbf16ps accumulators of a block to the stack when given the intrinsics, and folds
+// the broadcast into every FMA (two loads per FMA); either costs a third of the streaming rate.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <type_traits>
+#include <vector>
+
+#include "pamor/nn/linear_kernel_avx512.hpp"
+#include "pamor/nn/linear_split.hpp"
+#include "pamor/nn/linear_weights.hpp"
+
+#if defined(PAMOR_NN_KERNELS512) && (defined(__GNUC__) || defined(__clang__))
+#define PAMOR_NN_PANELS512 1
+#endif
+
+namespace pamor::nn {
+
+/// Outputs per panel, and the inputs per group of each format.
+inline constexpr std::size_t kPanelOutputs = 32;
+inline constexpr std::size_t panel_group(WeightFormat f) noexcept {
+  return f == WeightFormat::f32 ? 1 : f == WeightFormat::bf16 ? 2 : 4;
+}
+
+/// Whether this build has the panel kernel for format f (AVX-512F: fp32; + BF16; + VNNI).
+inline constexpr bool panel_kernel_for(WeightFormat f) noexcept {
+#if defined(PAMOR_NN_PANELS512)
+  switch (f) {
+    case WeightFormat::f32: return true;
+#if defined(PAMOR_NN_BF16DOT512)
+    case WeightFormat::bf16: return true;
+#endif
+#if defined(PAMOR_NN_VNNI512)
+    case WeightFormat::i8: return true;
+#endif
+    default: return false;
+  }
+#else
+  (void)f;
+  return false;
+#endif
+}
+
+/// Whether an In x Out matrix of format f is rearranged into panels on this build.
+inline constexpr bool panels_available(WeightFormat f, std::size_t in, std::size_t out) noexcept {
+  return panel_kernel_for(f) && out % kPanelOutputs == 0 && in % panel_group(f) == 0;
+}
+
+/// Rearranges an [out, in] matrix of format f into panels, in place (needs panels_available).
+/// Load time only: it allocates a copy of the matrix.
+inline void pack_panels(WeightFormat f, std::size_t in, std::size_t out, unsigned char* bytes) {
+  const std::size_t g = panel_group(f);
+  const std::size_t elem = f == WeightFormat::f32 ? 4 : f == WeightFormat::bf16 ? 2 : 1;
+  const std::vector<unsigned char> rows(bytes, bytes + in * out * elem);
+  const std::size_t groups = in / g;
+  for (std::size_t p = 0; p < out / kPanelOutputs; ++p)
+    for (std::size_t q = 0; q < groups; ++q)
+      for (std::size_t j = 0; j < kPanelOutputs; ++j) {
+        unsigned char* dst = bytes + ((p * groups + q) * kPanelOutputs + j) * g * elem;
+        std::memcpy(dst, rows.data() + ((p * kPanelOutputs + j) * in + q * g) * elem, g * elem);
+        if (f == WeightFormat::i8)
+          for (std::size_t k = 0; k < g; ++k) dst[k] = static_cast<unsigned char>(dst[k] ^ 0x80u);  // w + 128
+      }
+}
+
+}  // namespace pamor::nn
+
+#if defined(PAMOR_NN_PANELS512)
+PAMOR_SIMD_BEGIN
+namespace pamor::nn::avx512 {
+
+/// Prefetch distance in the panel stream. Measured on this kernel's first version (10 rows,
+/// 512 inputs, 28 GB/s read bandwidth): int8 streamed at 12 / 20 / 24 / 26 GB/s with 0.5 / 2 / 4 /
+/// 8 KiB, fp32 at 22-27 with 8 KiB; 16 KiB tied with 8, 32 KiB was slower for the bigger matrices.
+inline constexpr std::size_t kPanelPrefetchBytes = 8192;
+
+// The row loops must be unrolled for the accumulators to stay in registers; GCC does not do it
+// on its own for 10 rows.
+#if defined(__GNUC__) && !defined(__clang__)
+#define PAMOR_NN_UNROLL _Pragma("GCC unroll 16")
+#elif defined(__clang__)
+#define PAMOR_NN_UNROLL _Pragma("unroll")
+#else
+#define PAMOR_NN_UNROLL
+#endif
+
+inline void fma_into(__m512& acc, __m512 a, __m512 b) noexcept {
+  __asm__("vfmadd231ps %2, %1, %0" : "+v"(acc) : "v"(a), "v"(b));
+}
+inline void dpbusd_into(__m512i& acc, __m512i unsigned_bytes, __m512i signed_bytes) noexcept {
+  __asm__("vpdpbusd %2, %1, %0" : "+v"(acc) : "v"(unsigned_bytes), "v"(signed_bytes));
+}
+inline void dpbf16_into(__m512& acc, __m512i a, __m512i b) noexcept {
+  __asm__("vdpbf16ps %2, %1, %0" : "+v"(acc) : "v"(a), "v"(b));
+}
+
+inline std::int32_t load_i32(const void* p) noexcept {
+  std::int32_t v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+/// The format-specific half of the panel kernel: how 64 bytes of weights are loaded, and how an
+/// input group (of the prepared row) is broadcast and multiplied into an accumulator.
+struct PanelF32 {
+  using Acc = __m512;
+  static constexpr std::size_t kGroup = 1;
+  static Acc zero() noexcept { return _mm512_setzero_ps(); }
+  /// x: the rows as given (stride In); no preparation.
+  static __m512 broadcast(const float* row, std::size_t g) noexcept { return _mm512_set1_ps(row[g]); }
+  static void accumulate(Acc& acc, __m512 w, __m512 x) noexcept { fma_into(acc, w, x); }
+  static __m512 load(const unsigned char* p) noexcept { return _mm512_loadu_ps(reinterpret_cast<const float*>(p)); }
+};
+
+#if defined(PAMOR_NN_BF16DOT512)
+struct PanelBf16 {
+  using Acc = __m512;
+  static constexpr std::size_t kGroup = 2;
+  static Acc zero() noexcept { return _mm512_setzero_ps(); }
+  static __m512i broadcast(const std::uint16_t* row, std::size_t g) noexcept { return _mm512_set1_epi32(load_i32(row + 2 * g)); }
+  static void accumulate(Acc& acc, __m512i w, __m512i x) noexcept { dpbf16_into(acc, w, x); }
+  static __m512i load(const unsigned char* p) noexcept { return _mm512_loadu_si512(p); }
+};
+#endif
+
+#if defined(PAMOR_NN_VNNI512)
+struct PanelI8 {
+  using Acc = __m512i;
+  static constexpr std::size_t kGroup = 4;
+  static Acc zero() noexcept { return _mm512_setzero_si512(); }
+  static __m512i broadcast(const std::int8_t* row, std::size_t g) noexcept { return _mm512_set1_epi32(load_i32(row + 4 * g)); }
+  static void accumulate(Acc& acc, __m512i w, __m512i x) noexcept { dpbusd_into(acc, w, x); }
+  static __m512i load(const unsigned char* p) noexcept { return _mm512_loadu_si512(p); }
+};
+#endif
+
+/// acc[h][r] for one panel (2 halves of 16 outputs) and R input rows of prepared inputs x
+/// (Stride elements per row): one sequential pass over the panel's In / G groups. Out of line on
+/// purpose: inlined into its caller, which reads `acc` back, GCC 12 kept every accumulator on the
+/// stack (a load and a store around each multiply-add; 12 instead of 38 GB/s in cache).
+template <class Fmt, std::size_t R, std::size_t In, std::size_t Stride, class X>
+PAMOR_NN_NOINLINE void panel_dots(const unsigned char* panel, const X* x, typename Fmt::Acc (&acc)[2][R]) noexcept {
+  constexpr std::size_t kGroups = In / Fmt::kGroup;
+  typename Fmt::Acc a0[R], a1[R];
+  PAMOR_NN_UNROLL
+  for (std::size_t r = 0; r < R; ++r) a0[r] = a1[r] = Fmt::zero();
+  for (std::size_t g = 0; g < kGroups; ++g) {
+    const unsigned char* w = panel + g * 128;
+    _mm_prefetch(reinterpret_cast<const char*>(w) + kPanelPrefetchBytes, _MM_HINT_T0);
+    _mm_prefetch(reinterpret_cast<const char*>(w) + 64 + kPanelPrefetchBytes, _MM_HINT_T0);
+    const auto w0 = Fmt::load(w), w1 = Fmt::load(w + 64);
+    PAMOR_NN_UNROLL
+    for (std::size_t r = 0; r < R; ++r) {
+      const auto xb = Fmt::broadcast(x + r * Stride, g);
+      Fmt::accumulate(a0[r], w0, xb);
+      Fmt::accumulate(a1[r], w1, xb);
+    }
+  }
+  PAMOR_NN_UNROLL
+  for (std::size_t r = 0; r < R; ++r) {
+    acc[0][r] = a0[r];
+    acc[1][r] = a1[r];
+  }
+}
+
+/// Output panels [p_begin, p_end) for rows [r0, r0 + GR) of a group: every row block (at most
+/// kRowBlock rows) against each panel, then `store(acc, panel, first_row)`.
+template <class Fmt, std::size_t GR, std::size_t In, std::size_t Stride, class X, class Store>
+inline void panels_against_rows(const unsigned char* w, const X* x, std::size_t p_begin, std::size_t p_end, Store&& store) noexcept {
+  constexpr std::size_t kPanelBytes = In / Fmt::kGroup * 128;
+  for (std::size_t p = p_begin; p < p_end; ++p)
+    for_row_blocks<GR>([&](auto block_rows, std::size_t r0) {
+      constexpr std::size_t R = decltype(block_rows)::value;
+      typename Fmt::Acc acc[2][R];
+      panel_dots<Fmt, R, In, Stride>(w + p * kPanelBytes, x + r0 * Stride, acc);
+      store(acc, p, r0);
+    });
+}
+
+inline __m512 bias_of(const float* bias, std::size_t o) noexcept {
+  return bias ? _mm512_loadu_ps(bias + o) : _mm512_setzero_ps();
+}
+
+/// y (Rows x Out) = x * W^T + bias for weights in panels (lw.layout == panels32).
+template <std::size_t Rows, std::size_t In, std::size_t Out>
+inline void linear_panels(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
+  static_assert(Out % kPanelOutputs == 0, "panels need Out % 32 == 0");
+  const auto* w = static_cast<const unsigned char*>(lw.weight);
+  switch (lw.format) {
+    case WeightFormat::f32: {
+      auto rows = [&](std::size_t begin, std::size_t end) noexcept {
+        panels_against_rows<PanelF32, Rows, In, In>(w, x, begin / kPanelOutputs, end / kPanelOutputs,
+                                                [&](const auto& acc, std::size_t p, std::size_t r0) {
+          constexpr std::size_t R = std::extent_v<std::remove_reference_t<decltype(acc[0])>>;
+          const std::size_t o = p * kPanelOutputs;
+          const __m512 b0 = bias_of(lw.bias, o), b1 = bias_of(lw.bias, o + 16);
+          for (std::size_t r = 0; r < R; ++r) {
+            _mm512_storeu_ps(y + (r0 + r) * Out + o, _mm512_add_ps(acc[0][r], b0));
+            _mm512_storeu_ps(y + (r0 + r) * Out + o + 16, _mm512_add_ps(acc[1][r], b1));
+          }
+        });
+      };
+      simd::run_output_rows<4 * In * Out, Out, kPanelOutputs>(rows, pool);
+      break;
+    }
+#if defined(PAMOR_NN_BF16DOT512)
+    case WeightFormat::bf16: {
+      constexpr std::size_t G = kGroupRows<Rows, 2 * kBf16Stride<In>>;
+      for_groups<Rows, G>([&](auto group_rows, std::size_t g0) {
+        constexpr std::size_t GR = decltype(group_rows)::value;
+        const Bf16Rows<GR, In> xb(x + g0 * In);
+        float* yg = y + g0 * Out;
+        auto rows = [&](std::size_t begin, std::size_t end) noexcept {
+          panels_against_rows<PanelBf16, GR, In, kBf16Stride<In>>(w, xb.x, begin / kPanelOutputs, end / kPanelOutputs,
+                                                 [&](const auto& acc, std::size_t p, std::size_t r0) {
+            constexpr std::size_t R = std::extent_v<std::remove_reference_t<decltype(acc[0])>>;
+            const std::size_t o = p * kPanelOutputs;
+            const __m512 b0 = bias_of(lw.bias, o), b1 = bias_of(lw.bias, o + 16);
+            for (std::size_t r = 0; r < R; ++r) {
+              _mm512_storeu_ps(yg + (r0 + r) * Out + o, _mm512_add_ps(acc[0][r], b0));
+              _mm512_storeu_ps(yg + (r0 + r) * Out + o + 16, _mm512_add_ps(acc[1][r], b1));
+            }
+          });
+        };
+        simd::run_output_rows<2 * In * Out, Out, kPanelOutputs>(rows, pool);
+      });
+      break;
+    }
+#endif
+#if defined(PAMOR_NN_VNNI512)
+    case WeightFormat::i8: {
+      constexpr std::size_t G = kGroupRows<Rows, kI8Stride<In>>;
+      for_groups<Rows, G>([&](auto group_rows, std::size_t g0) {
+        constexpr std::size_t GR = decltype(group_rows)::value;
+        const QuantisedRows<GR, In> xq(x + g0 * In);
+        float* yg = y + g0 * Out;
+        auto rows = [&](std::size_t begin, std::size_t end) noexcept {
+          panels_against_rows<PanelI8, GR, In, kI8Stride<In>>(w, xq.q, begin / kPanelOutputs, end / kPanelOutputs,
+                                               [&](const auto& acc, std::size_t p, std::size_t r0) {
+            constexpr std::size_t R = std::extent_v<std::remove_reference_t<decltype(acc[0])>>;
+            const std::size_t o = p * kPanelOutputs;
+            const __m512 b0 = bias_of(lw.bias, o), b1 = bias_of(lw.bias, o + 16);
+            const __m512 s0 = _mm512_loadu_ps(lw.row_scale + o), s1 = _mm512_loadu_ps(lw.row_scale + o + 16);
+            for (std::size_t r = 0; r < R; ++r) {
+              // float(dot - 128 sum q) * (s[r] * row_scale[o]) + bias[o], as the row kernel.
+              const __m512i off = _mm512_set1_epi32(xq.offset[r0 + r]);
+              const __m512 s = _mm512_set1_ps(xq.scale[r0 + r]);
+              const __m512 d0 = _mm512_cvtepi32_ps(_mm512_sub_epi32(acc[0][r], off));
+              const __m512 d1 = _mm512_cvtepi32_ps(_mm512_sub_epi32(acc[1][r], off));
+              _mm512_storeu_ps(yg + (r0 + r) * Out + o, _mm512_fmadd_ps(d0, _mm512_mul_ps(s, s0), b0));
+              _mm512_storeu_ps(yg + (r0 + r) * Out + o + 16, _mm512_fmadd_ps(d1, _mm512_mul_ps(s, s1), b1));
+            }
+          });
+        };
+        simd::run_output_rows<In * Out, Out, kPanelOutputs>(rows, pool);
+      });
+      break;
+    }
+#endif
+    default: break;  // never rearranged on this build (panel_kernel_for)
+  }
+}
+
+}  // namespace pamor::nn::avx512
+PAMOR_SIMD_END
+#endif  // PAMOR_NN_PANELS512
