@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <new>
 #include <thread>
 #include <vector>
 
@@ -35,47 +36,60 @@ double now_ms() {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
-// Read bandwidth: sums a buffer far larger than the last-level cache, split over `threads`.
+// Read bandwidth: sums a buffer far larger than the last-level cache, split over `threads`, in two
+// ways: plain aligned vector loads, and the same with a software prefetch 8 KiB ahead (as the
+// Linear kernels stream). The floor must be one the kernels cannot beat, so the faster of the two
+// (by median) counts. The buffer is page-aligned: an unaligned one splits every load over two
+// cache lines and under-reports the bandwidth by ~20 % on this machine.
 Stats read_bandwidth_gbs(std::size_t threads, std::size_t passes) {
+  struct PageFree {
+    void operator()(float* p) const noexcept { ::operator delete(p, std::align_val_t(4096)); }
+  };
   const std::size_t n = (std::size_t(512) << 20) / sizeof(float);
-  std::vector<float> buf(n);
-  for (std::size_t i = 0; i < n; ++i) buf[i] = float(i & 1023) * 1e-3f;
+  const std::unique_ptr<float, PageFree> buf(static_cast<float*>(::operator new(n * sizeof(float), std::align_val_t(4096))));
+  for (std::size_t i = 0; i < n; ++i) buf.get()[i] = float(i & 1023) * 1e-3f;
   volatile float sink = 0.0f;
-  const float* data = buf.data();
-  auto sum_range = [data](std::size_t begin, std::size_t end) {
+  const float* data = buf.get();
+  auto sum_range = [data](std::size_t begin, std::size_t end, bool prefetch) {
     using B = xsimd::batch<float>;
     B a0(0.0f), a1(0.0f), a2(0.0f), a3(0.0f);
-    const std::size_t step = 4 * B::size;
+    constexpr std::size_t step = 64;  // one 256-byte block: 4 lines, whatever the vector width
     const std::size_t blocks = (end - begin) / step;
     const float* p = data + begin;
     for (std::size_t b = 0; b < blocks; ++b, p += step) {
-      a0 += B::load_unaligned(p);
-      a1 += B::load_unaligned(p + B::size);
-      a2 += B::load_unaligned(p + 2 * B::size);
-      a3 += B::load_unaligned(p + 3 * B::size);
+      if (prefetch)
+        for (std::size_t line = 0; line < 4; ++line) __builtin_prefetch(reinterpret_cast<const char*>(p) + 8192 + 64 * line);
+      for (std::size_t k = 0; k < step; k += 4 * B::size) {
+        a0 += B::load_aligned(p + k);
+        a1 += B::load_aligned(p + k + B::size);
+        a2 += B::load_aligned(p + k + 2 * B::size);
+        a3 += B::load_aligned(p + k + 3 * B::size);
+      }
     }
     float s = xsimd::hadd((a0 + a1) + (a2 + a3));
     const std::size_t tail = (end - begin) % step;
     for (std::size_t k = 0; k < tail; ++k) s += p[k];
     return s;
   };
-  std::vector<double> gbs;
-  for (std::size_t p = 0; p < passes + 1; ++p) {
-    const double t0 = now_ms();
-    if (threads == 1) {
-      sink = sink + sum_range(0, n);
-    } else {
-      std::vector<std::thread> pool;
-      std::vector<float> partial(threads);
-      for (std::size_t t = 0; t < threads; ++t)
-        pool.emplace_back([&, t] { partial[t] = sum_range(n * t / threads, n * (t + 1) / threads); });
-      for (auto& th : pool) th.join();
-      for (float s : partial) sink = sink + s;
+  std::vector<double> gbs[2];
+  for (std::size_t p = 0; p < passes + 1; ++p)
+    for (int prefetch = 0; prefetch < 2; ++prefetch) {
+      const double t0 = now_ms();
+      if (threads == 1) {
+        sink = sink + sum_range(0, n, prefetch != 0);
+      } else {
+        std::vector<std::thread> pool;
+        std::vector<float> partial(threads);
+        for (std::size_t t = 0; t < threads; ++t)
+          pool.emplace_back([&, t] { partial[t] = sum_range(n / 64 * t / threads * 64, t + 1 == threads ? n : n / 64 * (t + 1) / threads * 64, prefetch != 0); });
+        for (auto& th : pool) th.join();
+        for (float s : partial) sink = sink + s;
+      }
+      const double ms = now_ms() - t0;
+      if (p > 0) gbs[prefetch].push_back(double(n * sizeof(float)) / (ms * 1e6));  // first pass warms the pages
     }
-    const double ms = now_ms() - t0;
-    if (p > 0) gbs.push_back(double(n * sizeof(float)) / (ms * 1e6));  // first pass warms the pages
-  }
-  return summarize(gbs);
+  const Stats plain = summarize(gbs[0]), prefetched = summarize(gbs[1]);
+  return plain.median >= prefetched.median ? plain : prefetched;
 }
 
 // The PyTorch and ONNX Runtime baselines (bench/baselines/run.sh), run after our own timing so
@@ -179,7 +193,7 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
                 t.median, t.max, 400.0 / t.median);
     std::printf("  weights streamed   %.3f GB per primitive, %.1f GB/s achieved at the median\n", bytes / 1e9,
                 bytes / (t.median * 1e6));
-    std::printf("  read bandwidth     min %.1f  median %.1f  max %.1f GB/s, measured in this run\n", bw.min, bw.median, bw.max);
+    std::printf("  read bandwidth     min %.1f  median %.1f  max %.1f GB/s, measured in this run (the faster of plain and prefetched reads)\n", bw.min, bw.median, bw.max);
     std::printf("  floor              %.1f ms per primitive (bytes / median bandwidth): median = %.2f x floor\n", floor_ms,
                 t.median / floor_ms);
     for (const json::Value& b : baselines) {
