@@ -2,7 +2,8 @@
 // 10 denoising steps x 3 priors (8 pre-norm layers each, width 512, FF 1024, 4 heads, batch 2 x 5
 // tokens), then the MVAE decoder (9 post-norm layers over 11 tokens). Every layer has its own
 // randomly drawn weights (so nothing is shared in cache that a real model would not share), in
-// fp32, bf16 or int8. Embeddings, heads and the sampler are left out: they are < 2% of the weights.
+// fp32, bf16 or int8, rearranged into panels as the loader does where the target has the panel
+// kernels. Embeddings, heads and the sampler are left out: they are < 2% of the weights.
 // Not a test: prints min / median / max ms per primitive and the weight stream in GB/s, next to
 // the read bandwidth measured in the same run.
 //
@@ -16,6 +17,7 @@
 #include <memory>
 #include <vector>
 
+#include "pamor/nn/linear_panels_avx512.hpp"
 #include "pamor/nn/transformer_layer.hpp"
 
 namespace {
@@ -59,6 +61,10 @@ class Arena {
       w.weight = v.get();
       w.row_scale = floats(out, 1e-3f, 0.0f);
       bytes_ += in * out;
+    }
+    if (nn::panels_available(format_, in, out)) {  // as the loader does to a file's matrices
+      nn::pack_panels(format_, in, out, static_cast<unsigned char*>(const_cast<void*>(w.weight)));
+      w.layout = nn::WeightLayout::panels32;
     }
     return w;
   }

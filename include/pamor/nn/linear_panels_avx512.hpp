@@ -104,7 +104,12 @@ namespace pamor::nn::avx512 {
 /// Prefetch distance in the panel stream. Measured on this kernel's first version (10 rows,
 /// 512 inputs, 28 GB/s read bandwidth): int8 streamed at 12 / 20 / 24 / 26 GB/s with 0.5 / 2 / 4 /
 /// 8 KiB, fp32 at 22-27 with 8 KiB; 16 KiB tied with 8, 32 KiB was slower for the bigger matrices.
+/// Override with -DPAMOR_NN_PANEL_PREFETCH_BYTES=N to tune for another machine.
+#if defined(PAMOR_NN_PANEL_PREFETCH_BYTES)
+inline constexpr std::size_t kPanelPrefetchBytes = PAMOR_NN_PANEL_PREFETCH_BYTES;
+#else
 inline constexpr std::size_t kPanelPrefetchBytes = 8192;
+#endif
 
 // The row loops must be unrolled for the accumulators to stay in registers; GCC does not do it
 // on its own for 10 rows.
