@@ -112,6 +112,18 @@ template <std::size_t Rows, std::size_t G, class F> inline void for_groups(F&& f
   if constexpr (Rows % G > 0) f(std::integral_constant<std::size_t, Rows % G>{}, Rows / G * G);
 }
 
+/// The rows of x (Rows x In) in groups whose prepared inputs fit the stack buffer (RowBytes per
+/// prepared row): f(prepared, y of the group's first row, rows_in_group), Prep<GR, In> built from
+/// the group's rows (QuantisedRows, Bf16Rows).
+template <template <std::size_t, std::size_t> class Prep, std::size_t Rows, std::size_t In, std::size_t Out,
+          std::size_t RowBytes, class F>
+inline void for_prepared_groups(const float* x, float* y, F&& f) noexcept {
+  for_groups<Rows, kGroupRows<Rows, RowBytes>>([&](auto group_rows, std::size_t g0) {
+    const Prep<decltype(group_rows)::value, In> prepared(x + g0 * In);
+    f(prepared, y + g0 * Out, group_rows);
+  });
+}
+
 #if defined(PAMOR_NN_VNNI512)
 
 /// Bytes per quantised input row: In rounded up to whole 64-byte vectors, the padding zero.
@@ -198,11 +210,8 @@ inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* do
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
   const auto* w = static_cast<const std::int8_t*>(lw.weight);
-  constexpr std::size_t G = kGroupRows<Rows, kI8Stride<In>>;
-  for_groups<Rows, G>([&](auto group_rows, std::size_t g0) {
+  for_prepared_groups<QuantisedRows, Rows, In, Out, kI8Stride<In>>(x, y, [&](const auto& xq, float* yg, auto group_rows) {
     constexpr std::size_t GR = decltype(group_rows)::value;
-    const QuantisedRows<GR, In> xq(x + g0 * In);
-    float* yg = y + g0 * Out;
     auto rows = [&](std::size_t begin, std::size_t end) noexcept {
       for_out_blocks(begin, end, [&](auto out_rows, std::size_t o0) {
         constexpr std::size_t O = decltype(out_rows)::value;
@@ -283,11 +292,8 @@ inline void dot_bf16(const std::uint16_t* w, const std::uint16_t* xb, float* dot
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_bf16(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
   const auto* w = static_cast<const std::uint16_t*>(lw.weight);
-  constexpr std::size_t G = kGroupRows<Rows, 2 * kBf16Stride<In>>;
-  for_groups<Rows, G>([&](auto group_rows, std::size_t g0) {
+  for_prepared_groups<Bf16Rows, Rows, In, Out, 2 * kBf16Stride<In>>(x, y, [&](const auto& xb, float* yg, auto group_rows) {
     constexpr std::size_t GR = decltype(group_rows)::value;
-    const Bf16Rows<GR, In> xb(x + g0 * In);
-    float* yg = y + g0 * Out;
     auto rows = [&](std::size_t begin, std::size_t end) noexcept {
       for_out_blocks(begin, end, [&](auto out_rows, std::size_t o0) {
         constexpr std::size_t O = decltype(out_rows)::value;

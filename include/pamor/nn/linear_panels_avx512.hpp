@@ -218,6 +218,17 @@ inline __m512 bias_of(const float* bias, std::size_t o) noexcept {
   return bias ? _mm512_loadu_ps(bias + o) : _mm512_setzero_ps();
 }
 
+/// y[r0 + r][o .. o + 32) = acc[.][r] + bias (fp32 accumulators: the fp32 and bf16 panels).
+template <std::size_t Out, std::size_t R>
+inline void store_panel(const __m512 (&acc)[2][R], const float* bias, float* y, std::size_t p, std::size_t r0) noexcept {
+  const std::size_t o = p * kPanelOutputs;
+  const __m512 b0 = bias_of(bias, o), b1 = bias_of(bias, o + 16);
+  for (std::size_t r = 0; r < R; ++r) {
+    _mm512_storeu_ps(y + (r0 + r) * Out + o, _mm512_add_ps(acc[0][r], b0));
+    _mm512_storeu_ps(y + (r0 + r) * Out + o + 16, _mm512_add_ps(acc[1][r], b1));
+  }
+}
+
 /// y (Rows x Out) = x * W^T + bias for weights in panels (lw.layout == panels32).
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_panels(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
@@ -228,13 +239,7 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
       auto rows = [&](std::size_t begin, std::size_t end) noexcept {
         panels_against_rows<PanelF32, Rows, In, In>(w, x, begin / kPanelOutputs, end / kPanelOutputs,
                                                 [&](const auto& acc, std::size_t p, std::size_t r0) {
-          constexpr std::size_t R = std::extent_v<std::remove_reference_t<decltype(acc[0])>>;
-          const std::size_t o = p * kPanelOutputs;
-          const __m512 b0 = bias_of(lw.bias, o), b1 = bias_of(lw.bias, o + 16);
-          for (std::size_t r = 0; r < R; ++r) {
-            _mm512_storeu_ps(y + (r0 + r) * Out + o, _mm512_add_ps(acc[0][r], b0));
-            _mm512_storeu_ps(y + (r0 + r) * Out + o + 16, _mm512_add_ps(acc[1][r], b1));
-          }
+          store_panel<Out>(acc, lw.bias, y, p, r0);
         });
       };
       simd::run_output_rows<4 * In * Out, Out, kPanelOutputs>(rows, pool);
@@ -242,21 +247,12 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
     }
 #if defined(PAMOR_NN_BF16DOT512)
     case WeightFormat::bf16: {
-      constexpr std::size_t G = kGroupRows<Rows, 2 * kBf16Stride<In>>;
-      for_groups<Rows, G>([&](auto group_rows, std::size_t g0) {
+      for_prepared_groups<Bf16Rows, Rows, In, Out, 2 * kBf16Stride<In>>(x, y, [&](const auto& xb, float* yg, auto group_rows) {
         constexpr std::size_t GR = decltype(group_rows)::value;
-        const Bf16Rows<GR, In> xb(x + g0 * In);
-        float* yg = y + g0 * Out;
         auto rows = [&](std::size_t begin, std::size_t end) noexcept {
           panels_against_rows<PanelBf16, GR, In, kBf16Stride<In>>(w, xb.x, begin / kPanelOutputs, end / kPanelOutputs,
                                                  [&](const auto& acc, std::size_t p, std::size_t r0) {
-            constexpr std::size_t R = std::extent_v<std::remove_reference_t<decltype(acc[0])>>;
-            const std::size_t o = p * kPanelOutputs;
-            const __m512 b0 = bias_of(lw.bias, o), b1 = bias_of(lw.bias, o + 16);
-            for (std::size_t r = 0; r < R; ++r) {
-              _mm512_storeu_ps(yg + (r0 + r) * Out + o, _mm512_add_ps(acc[0][r], b0));
-              _mm512_storeu_ps(yg + (r0 + r) * Out + o + 16, _mm512_add_ps(acc[1][r], b1));
-            }
+            store_panel<Out>(acc, lw.bias, yg, p, r0);
           });
         };
         simd::run_output_rows<2 * In * Out, Out, kPanelOutputs>(rows, pool);
@@ -266,11 +262,8 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
 #endif
 #if defined(PAMOR_NN_VNNI512)
     case WeightFormat::i8: {
-      constexpr std::size_t G = kGroupRows<Rows, kI8Stride<In>>;
-      for_groups<Rows, G>([&](auto group_rows, std::size_t g0) {
+      for_prepared_groups<QuantisedRows, Rows, In, Out, kI8Stride<In>>(x, y, [&](const auto& xq, float* yg, auto group_rows) {
         constexpr std::size_t GR = decltype(group_rows)::value;
-        const QuantisedRows<GR, In> xq(x + g0 * In);
-        float* yg = y + g0 * Out;
         auto rows = [&](std::size_t begin, std::size_t end) noexcept {
           panels_against_rows<PanelI8, GR, In, kI8Stride<In>>(w, xq.q, begin / kPanelOutputs, end / kPanelOutputs,
                                                [&](const auto& acc, std::size_t p, std::size_t r0) {
