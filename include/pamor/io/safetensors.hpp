@@ -164,8 +164,8 @@ class SafeTensors {
     return it->second;
   }
 
-  /// The raw little-endian bytes of a tensor of any dtype (info(name) gives the size).
-  /// The raw bytes as they are in memory: the file's, unless rearrange() reordered them.
+  /// The raw little-endian bytes of a tensor of any dtype (info(name) gives the size), as they are
+  /// in memory: the file's order unless rearrange() reordered them.
   const unsigned char* bytes(std::string_view name) const { return data_.get() + info(name).begin; }
 
   /// Typed view of any shape; throws unless the tensor exists with T's dtype in the file's order.
