@@ -40,7 +40,7 @@ double now_ms() {
 // ways: plain aligned vector loads, and the same with a software prefetch 8 KiB ahead (as the
 // Linear kernels stream). The floor must be one the kernels cannot beat, so the faster of the two
 // (by median) counts. The buffer is page-aligned: an unaligned one splits every load over two
-// cache lines and under-reports the bandwidth by ~20 % on this machine.
+// cache lines and under-reported the bandwidth by ~25 % on this machine (23 instead of 31 GB/s).
 Stats read_bandwidth_gbs(std::size_t threads, std::size_t passes) {
   struct PageFree {
     void operator()(float* p) const noexcept { ::operator delete(p, std::align_val_t(4096)); }
