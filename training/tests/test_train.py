@@ -110,6 +110,142 @@ class TrainTest(unittest.TestCase):
         self.assertEqual(set(bundle["priors"]), {"text", "valence", "arousal"})
         self.assertTrue(math.isfinite(float(bundle["mvae"].latent_scale)))
         np.testing.assert_allclose(bundle["mvae"].va.q_v.numpy(), [-1.0, 1.0])
+        self.assertEqual([a["name"] for a in bundle["manifest"]["actions"]], ["a0", "a1", "a2"])
+
+        # Continued: the priors alone, from that folder (MVAE and text encoder taken as they are).
+        cont = os.path.join(self.tmp.name, "cont.json")
+        with open(cfgfile) as f, open(cont, "w") as g:
+            import json
+            c = json.load(f)
+            c["prior"].update({"balance": True, "balance_min": 1, "weights": {**c["prior"]["weights"], "floor": 5.0},
+                               "steps_by_condition": {"text": 1, "valence": 2, "arousal": 2},
+                               "early_stop": {"every": 1, "patience": 1, "min_delta": 0.5}})
+            c["guidance"] = {"text": 4.0, "valence": 6.0, "arousal": 7.0}
+            json.dump(c, g)
+        run2 = os.path.join(self.tmp.name, "run2")
+        self.assertEqual(train_main.main(["--config", cont, "--corpus", self.corpus_dir, "--out", run2, "--threads", "1",
+                                          "--from-model", os.path.join(run, "model"), "--init-priors"]), 0)
+        b2 = load_model(os.path.join(run2, "model"))
+        for k, v in bundle["mvae"].state_dict().items():
+            if not k.startswith("va."):
+                self.assertTrue(torch.equal(v, b2["mvae"].state_dict()[k]), k)
+        self.assertEqual(b2["manifest"]["diffusion"]["guidance"], {"text": 4.0, "valence": 6.0, "arousal": 7.0})
+        self.assertTrue(b2["manifest"]["training"]["init_priors"])
+        moved = any(not torch.equal(v, b2["priors"]["valence"].state_dict()[k]) for k, v in bundle["priors"]["valence"].state_dict().items())
+        self.assertTrue(moved)
+
+
+PRIOR_TCFG = {"seed": 5, "lr": 1e-3, "steps": 3, "batch": 8, "warmup": 1, "decode_batch": 4, "cond_dropout": 0.25,
+              "weights": {"recon": 0.2, "fk": 2.0, "tdiff": 0.2, "floor": 5.0}, "checkpoint_every": 3, "balance": True,
+              "balance_min": 1}
+
+DDP_SCRIPT = r"""
+import sys, torch
+from pamor_train import config as C
+from pamor_train.corpus import store
+from pamor_train.train import common, data as data_mod, prior_stage
+from pamor_train.mvae import MotionVAE
+common.init_distributed()
+corpus_dir, out, cond = sys.argv[1], sys.argv[2], sys.argv[3]
+cfg = C.preset("tiny")
+cfg.prior.dropout = 0.0
+torch.manual_seed(0)
+mvae = MotionVAE(cfg.mvae).eval()
+w = data_mod.load_windows(store.load(corpus_dir), "train")
+table = torch.randn(3, 2, 512, generator=torch.Generator().manual_seed(1))
+tcfg = %r
+prior = prior_stage.train(cfg, cond, tcfg, mvae, w, table, out, threads=1, log_every=1)
+torch.save(prior.state_dict(), out + "/final-rank%%d.pt" %% common.dist_info()[0])
+"""
+
+
+class PriorStageTest(unittest.TestCase):
+    """The prior stage's sampling, latent cache and balance, and its distributed run."""
+
+    @classmethod
+    def setUpClass(cls):
+        cls.tmp = tempfile.TemporaryDirectory()
+        cls.corpus_dir = os.path.join(cls.tmp.name, "corpus")
+        synthetic_corpus(cls.corpus_dir)
+        cls.corpus = store.load(cls.corpus_dir)
+
+    @classmethod
+    def tearDownClass(cls):
+        cls.tmp.cleanup()
+
+    def test_balanced_weights_equalise_action_cells(self):
+        w = data_mod.load_windows(self.corpus, "train")
+        wt = data_mod.balanced_weights(w, bins=5, min_count=1)
+        # Every synthetic sequence is one (action, cell); the weights of each cell sum to the same.
+        cell = ((w.va.clamp(-1, 1 - 1e-6) + 1) / 2 * 5).long()
+        key = (w.action * 5 + cell[:, 0]) * 5 + cell[:, 1]
+        sums = [float(wt[key == k].sum()) for k in torch.unique(key)]
+        np.testing.assert_allclose(sums, [1.0] * len(sums), rtol=1e-12)
+        # min_count caps the weight of sparse cells.
+        self.assertTrue(torch.all(data_mod.balanced_weights(w, 5, min_count=1000) == 1.0 / 1000))
+
+    def test_latent_cache_equals_encoder(self):
+        from pamor_train.mvae import MotionVAE
+        cfg = C.preset("tiny")
+        torch.manual_seed(0)
+        mvae = MotionVAE(cfg.mvae).eval()
+        w = data_mod.load_windows(self.corpus, "train")
+        z = data_mod.encode_latents(mvae, w, batch=7)
+        with torch.no_grad():
+            mu, _ = mvae.encode(mvae.norm.normalize(w.batch(torch.arange(len(w)))))
+        np.testing.assert_allclose(z.numpy(), mvae.to_diffusion(mu).numpy(), rtol=1e-5, atol=1e-6)
+
+    def test_converged_detects_a_flat_held_out_loss(self):
+        from pamor_train.train import prior_stage
+        log = common_log([1.0, 0.8, 0.7, 0.69, 0.70, 0.695, 0.699])
+        self.assertTrue(prior_stage.converged(log, 1, patience=3, min_delta=0.02))
+        self.assertFalse(prior_stage.converged(common_log([1.0, 0.8, 0.7, 0.69, 0.70, 0.68, 0.699]), 1, patience=3, min_delta=0.001))
+        self.assertFalse(prior_stage.converged(common_log([1.0, 0.5, 0.25, 0.12]), 1, patience=2, min_delta=0.01))
+
+    def test_two_processes_take_the_one_process_steps(self):
+        """torchrun with 2 gloo processes, each on half of every batch, ends with the weights of one
+        process on the whole batch (dropout off so that both see the same network)."""
+        import subprocess
+        import sys
+        script = os.path.join(self.tmp.name, "ddp.py")
+        with open(script, "w") as f:
+            f.write(DDP_SCRIPT % (PRIOR_TCFG,))
+        # Loopback only (gloo otherwise picks the interface of the host name).
+        env = dict(os.environ, PYTHONPATH=os.path.dirname(os.path.dirname(os.path.abspath(__file__))), OMP_NUM_THREADS="1",
+                   GLOO_SOCKET_IFNAME="lo", MASTER_ADDR="127.0.0.1")
+        results = {}
+        for n in (1, 2):
+            out = os.path.join(self.tmp.name, f"ddp{n}")
+            os.makedirs(out)
+            # --redirects/--tee given explicitly: torch 1.13 parses its defaults ("0", and "3") to None on Python 3.11.
+            cmd = [sys.executable, "-m", "torch.distributed.run", "--standalone", f"--nproc_per_node={n}",
+                   "--redirects", "1", "--tee", "1", "--log_dir", os.path.join(out, "logs"), script, self.corpus_dir, out, "valence"]
+            r = subprocess.run(cmd, env=env, capture_output=True, text=True, timeout=300)
+            self.assertEqual(r.returncode, 0, r.stderr[-3000:])
+            results[n] = [torch.load(os.path.join(out, f"final-rank{k}.pt")) for k in range(n)]
+        one, (r0, r1) = results[1][0], results[2]
+        for k in one:
+            torch.testing.assert_close(r0[k], r1[k], rtol=0, atol=0)          # the ranks agree exactly
+        # ... and took the one-process steps: the update (final - initial weights) of the two runs agrees
+        # to float rounding (the all-reduce adds in another order; Adam can amplify that in single
+        # elements whose gradient is ~0, so the whole update is compared, not each element).
+        from pamor_train.prior import LatentPrior
+        cfg = C.preset("tiny")
+        cfg.prior.dropout = 0.0
+        torch.manual_seed(PRIOR_TCFG["seed"] + 1)       # the stage builds its prior right after seeding
+        start = LatentPrior(cfg.prior_config("valence")).state_dict()
+        d1 = torch.cat([(one[k] - start[k]).flatten() for k in one])
+        d2 = torch.cat([(r0[k] - start[k]).flatten() for k in one])
+        self.assertGreater(float(d1.norm()), 1e-3)      # the steps moved the weights
+        self.assertLess(float((d1 - d2).norm() / d1.norm()), 1e-3)
+
+
+def common_log(values):
+    from pamor_train.train.common import LossLog
+    log = LossLog()
+    for i, v in enumerate(values):
+        log.add(i, held_out=v)
+    return log
 
 
 if __name__ == "__main__":

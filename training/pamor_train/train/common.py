@@ -12,13 +12,41 @@ import numpy as np
 import torch
 
 
+def dist_info():
+    """(rank, world size): (0, 1) unless running under torchrun with an initialised process group."""
+    import torch.distributed as dist
+    if dist.is_available() and dist.is_initialized():
+        return dist.get_rank(), dist.get_world_size()
+    return 0, 1
+
+
+def init_distributed() -> bool:
+    """Joins the process group when started by torchrun (WORLD_SIZE > 1): NCCL where each process
+    has a GPU, gloo on CPU. Returns whether it did."""
+    import torch.distributed as dist
+    if int(os.environ.get("WORLD_SIZE", "1")) <= 1 or dist.is_initialized():
+        return dist.is_initialized()
+    if torch.cuda.is_available():
+        torch.cuda.set_device(int(os.environ.get("LOCAL_RANK", "0")))
+    dist.init_process_group("nccl" if torch.cuda.is_available() else "gloo")
+    return True
+
+
+def barrier() -> None:
+    import torch.distributed as dist
+    if dist.is_available() and dist.is_initialized():
+        dist.barrier()
+
+
 def setup(seed: int, threads: Optional[int]) -> torch.device:
     random.seed(seed)
     np.random.seed(seed)
     torch.manual_seed(seed)
     if threads:
         torch.set_num_threads(threads)
-    return torch.device("cuda" if torch.cuda.is_available() else "cpu")
+    if torch.cuda.is_available():
+        return torch.device("cuda", int(os.environ.get("LOCAL_RANK", "0")))
+    return torch.device("cpu")
 
 
 class Progress:
@@ -85,7 +113,9 @@ def resume(path: str, modules: dict, opt, gen: torch.Generator, what: str):
 
 
 def checkpoint(path: str, modules: dict, opt, gen: torch.Generator, step: int, log: "LossLog", **extra) -> None:
-    """Writes what `resume` reads (atomically)."""
+    """Writes what `resume` reads (atomically); under torchrun only rank 0 writes."""
+    if dist_info()[0] != 0:
+        return
     save_checkpoint(path, {**{k: m.state_dict() for k, m in modules.items()}, "opt": opt.state_dict(), "step": step,
                            "log": log.rows, "gen": gen.get_state(), "rng": rng_state(), **extra})
 
@@ -100,6 +130,8 @@ class LossLog:
         self.rows.append({"step": step, **{k: float(v) for k, v in values.items()}})
 
     def write(self, out_dir: str, name: str) -> None:
+        if dist_info()[0] != 0:
+            return
         with open(os.path.join(out_dir, f"{name}_losses.jsonl.partial"), "w", encoding="utf-8") as f:
             for r in self.rows:
                 f.write(json.dumps(r) + "\n")

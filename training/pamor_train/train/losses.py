@@ -3,7 +3,7 @@ positions and temporal differences of future frames."""
 import torch
 
 from .. import features as F
-from ..kinematics import keypoints
+from ..kinematics import keypoints, lowest_sole_point
 
 
 def decode_batch(feat: torch.Tensor) -> tuple:
@@ -20,15 +20,22 @@ def decode_batch(feat: torch.Tensor) -> tuple:
     return root_pos, F.ypr_to_quat_xyzw(yaw, pitch, roll), feat[..., F.Q]
 
 
-def motion_terms(pred_norm: torch.Tensor, target_norm: torch.Tensor, history_norm: torch.Tensor, norm) -> dict:
+def motion_terms(pred_norm: torch.Tensor, target_norm: torch.Tensor, history_norm: torch.Tensor, norm,
+                 floor: bool = False) -> dict:
     """pred/target [B, F, 69] normalised future frames, history [B, H, 69] normalised.
     fk: mean squared keypoint distance (m^2); tdiff: squared error of the frame-to-frame changes
-    (normalised units), the first one taken from the last history frame."""
+    (normalised units), the first one taken from the last history frame; floor (if asked): mean
+    squared depth (m^2) of the predicted soles below the ground z = 0 (the pelvis height b_z in the
+    features is absolute, so the decoded frames stand where the robot would)."""
     pred, target = norm.denormalize(pred_norm), norm.denormalize(target_norm)
-    kp_p = keypoints(*decode_batch(pred))
+    pose_p = decode_batch(pred)
+    kp_p = keypoints(*pose_p)
     kp_t = keypoints(*decode_batch(target))
     fk = ((kp_p - kp_t) ** 2).sum(-1).mean()
     last = history_norm[:, -1:]
     dp = torch.diff(torch.cat([last, pred_norm], dim=1), dim=1)
     dt = torch.diff(torch.cat([last, target_norm], dim=1), dim=1)
-    return {"fk": fk, "tdiff": ((dp - dt) ** 2).mean()}
+    out = {"fk": fk, "tdiff": ((dp - dt) ** 2).mean()}
+    if floor:
+        out["floor"] = torch.relu(-lowest_sole_point(*pose_p)).pow(2).mean()
+    return out

@@ -12,7 +12,9 @@ from .losses import motion_terms
 
 
 def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 25, stop_at=None) -> MotionVAE:
-    """stop_at: leave the loop after that step (as an interrupted run would; the checkpoint holds it)."""
+    """stop_at: leave the loop after that step (as an interrupted run would; the checkpoint holds it).
+    Under torchrun each process takes its contiguous 1/N of every batch (as the priors do)."""
+    rank, world = common.dist_info()
     dev = common.setup(tcfg["seed"], threads)
     os.makedirs(out_dir, exist_ok=True)
     train_w = data_mod.load_windows(corpus, "train")
@@ -25,16 +27,20 @@ def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 
     ck_path = os.path.join(out_dir, "mvae.ckpt")
     gen = torch.Generator().manual_seed(tcfg["seed"])
     step, log, _ = common.resume(ck_path, {"model": model}, opt, gen, "mvae")
+    if batch % world:
+        raise ValueError(f"mvae batch {batch} is not divisible by the {world} processes")
+    mine = slice(rank * (batch // world), (rank + 1) * (batch // world))
+    net = torch.nn.parallel.DistributedDataParallel(model) if world > 1 else model
     w = tcfg["weights"]
-    bar = common.Progress(steps, "mvae", start=step)
+    bar = common.Progress(steps, "mvae", start=step) if rank == 0 else None
     model.train()
     t_start = time.time()
     while step < steps:
         for g in opt.param_groups:
             g["lr"] = common.cosine_lr(step, steps, tcfg["lr"], tcfg.get("warmup", 100))
-        idx = torch.randint(len(train_w), (batch,), generator=gen)
+        idx = torch.randint(len(train_w), (batch,), generator=gen)[mine]
         x = model.norm.normalize(train_w.batch(idx).to(dev))
-        rec, mu, logvar = model(x)
+        rec, mu, logvar = net(x)
         target, hist = x[:, cfg.mvae.history:], x[:, :cfg.mvae.history]
         recon = ((rec - target) ** 2).mean()
         terms = motion_terms(rec, target, hist, model.norm)
@@ -46,7 +52,8 @@ def train(cfg, tcfg: dict, corpus, out_dir: str, threads=None, log_every: int = 
         opt.step()
         step += 1
         info = {"loss": loss.item(), "recon": recon.item(), "fk": terms["fk"].item(), "kl": kl.item()}
-        bar.update(step, info)
+        if bar:
+            bar.update(step, info)
         if step % log_every == 0 or step == steps:
             if held_w is not None:
                 info["held_out_recon"] = evaluate(model, held_w, dev, cfg)

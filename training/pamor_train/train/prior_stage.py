@@ -1,8 +1,19 @@
-"""Stage 2: one prior (text, valence or arousal), trained on its own (DESIGN 2.6-2.7) on latents of
-the frozen MVAE: x0-prediction at a uniformly drawn step of the cosine schedule, the condition
-replaced by the null token with probability 0.1, Huber loss on z0 plus the reconstruction,
-forward-kinematic and temporal terms on the motion the frozen decoder makes of the prediction
-(on a random `decode_batch` of the batch's samples, to keep two-core training inside its budget)."""
+"""Stage 2: one prior (text, valence or arousal), trained on its own (docs/design.md, networks and
+diffusion) on latents of the frozen MVAE: x0-prediction at a uniformly drawn step of the cosine
+schedule, the condition replaced by the null token with probability 0.1, Huber loss on z0 plus the
+reconstruction, forward-kinematic, temporal and floor terms on the motion the frozen decoder makes
+of the prediction (on every k-th sample of the batch, k = batch / decode_batch, to keep two-core
+training inside its budget).
+
+Speed: the windows' clean latents are encoded once (`data.encode_latents`, cached in the run
+folder) instead of on every batch. Balance: with "balance" in the stage config, windows are drawn
+with `data.balanced_weights` (equal chances per action x valence-arousal cell) instead of uniformly.
+
+Distributed: under `torchrun --nproc_per_node N` (gloo on CPU, NCCL on GPUs) every process draws the
+same global batch from the same seeded generator and trains on its own contiguous 1/N of it; the
+gradients are averaged by DistributedDataParallel, so N processes take the same steps as one
+process with the whole batch (tests/test_train.py checks this with 2 processes)."""
+import hashlib
 import os
 import time
 
@@ -24,58 +35,165 @@ def condition_batch(condition: str, windows, idx, text_table, gen):
     return windows.va[idx, 0 if condition == "valence" else 1][:, None]
 
 
-def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: str, threads=None, log_every=25):
-    """text_table: [classes, prompts, 512] frozen text embeddings (paraphrases cycled to equal count)."""
+def _mvae_key(mvae, windows) -> str:
+    """Identifies a latent cache: the MVAE's weights and the windows it encodes."""
+    h = hashlib.sha256()
+    for k, v in sorted(mvae.state_dict().items()):
+        h.update(k.encode())
+        h.update(v.detach().cpu().float().numpy().tobytes())
+    h.update(windows.starts.numpy().tobytes())
+    h.update(windows.features[:: max(1, len(windows.features) // 4096)].numpy().tobytes())
+    return h.hexdigest()[:16]
+
+
+def latents(mvae, windows, out_dir: str, device) -> torch.Tensor:
+    """The windows' clean latents, from RUN/latents-<key>.pt or encoded now (by rank 0; the other
+    ranks wait for the file)."""
+    path = os.path.join(out_dir, f"latents-{_mvae_key(mvae, windows)}.pt")
+    rank, world = common.dist_info()
+    if rank == 0 and not os.path.exists(path):
+        t0 = time.time()
+        bar = common.Progress(len(windows), "latents")
+        z = data_mod.encode_latents(mvae, windows, device=device, progress=lambda n: bar.update(n, {}))
+        common.save_checkpoint(path, z)
+        print(f"[latents] {len(windows)} windows encoded in {time.time() - t0:.0f} s -> {path}", flush=True)
+    common.barrier()
+    return torch.load(path, map_location="cpu")
+
+
+class HeldOut:
+    """A fixed held-out probe: n held-out windows with fixed diffusion steps, noise and conditions
+    (never dropped), scored by the Huber loss on z0 — the convergence criterion's signal."""
+
+    def __init__(self, condition, windows, mvae, text_table, dev, n: int = 1024, steps: int = 100):
+        g = torch.Generator().manual_seed(99)
+        self.idx = torch.randint(len(windows), (min(n, len(windows)),), generator=g)
+        with torch.no_grad():
+            x = mvae.norm.normalize(windows.batch(self.idx).to(dev))
+            self.z0 = mvae.to_diffusion(mvae.encode(x)[0])
+        self.hist = x[:, :mvae.cfg.history]
+        self.cond = condition_batch(condition, windows, self.idx, text_table, g).to(dev)
+        self.t = torch.randint(steps, (len(self.idx),), generator=g).to(dev)
+        self.noise = torch.randn(self.z0.shape, generator=g).to(dev)
+
+    @torch.no_grad()
+    def loss(self, prior, abar) -> float:
+        was = prior.training
+        prior.eval()
+        z_t = q_sample(self.z0, self.t, self.noise, abar)
+        out = Fn.smooth_l1_loss(prior(self.cond, self.t, self.hist, z_t), self.z0).item()
+        prior.train(was)
+        return out
+
+
+def converged(log, every: int, patience: int, min_delta: float) -> bool:
+    """True when the held-out loss has not improved on its best by more than min_delta (relative)
+    over the last `patience` evaluations."""
+    vals = [r["held_out"] for r in log.rows if "held_out" in r]
+    if len(vals) <= patience:
+        return False
+    best_before = min(vals[:-patience])
+    return min(vals[-patience:]) > best_before * (1 - min_delta)
+
+
+def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: str, threads=None, log_every=25,
+          stop_at=None, held=None):
+    """text_table: [classes, prompts, 512] frozen text embeddings (paraphrases cycled to equal count).
+    tcfg["init"] (optional): a LatentPrior state dict to start from (continued training).
+    held: held-out windows; with tcfg["early_stop"] = {"every", "patience", "min_delta"} training
+    ends before tcfg["steps"] once the held-out loss is flat (`converged`)."""
+    rank, world = common.dist_info()
     dev = common.setup(tcfg["seed"] + {"text": 0, "valence": 1, "arousal": 2}[condition], threads)
     pcfg = cfg.prior_config(condition)
     prior = LatentPrior(pcfg).to(dev)
+    if tcfg.get("init") is not None:
+        prior.load_state_dict(tcfg["init"])
     mvae = mvae.to(dev).eval()
     for p in mvae.parameters():
         p.requires_grad_(False)
     abar = cosine_alphas_cumprod(cfg.diffusion.steps, cfg.diffusion.cosine_s, cfg.diffusion.max_beta)
     opt = torch.optim.AdamW(prior.parameters(), lr=tcfg["lr"], weight_decay=tcfg.get("weight_decay", 0.01))
     steps, batch, H = tcfg["steps"], tcfg["batch"], cfg.mvae.history
+    if batch % world:
+        raise ValueError(f"prior batch {batch} is not divisible by the {world} processes")
+    local = batch // world
+    every = max(1, batch // tcfg.get("decode_batch", batch))   # decode every k-th sample ...
+    if local % every:
+        raise ValueError(f"each process's batch ({local}) must be a multiple of batch / decode_batch ({every})")
     ck_path = os.path.join(out_dir, f"prior_{condition}.ckpt")
     gen = torch.Generator().manual_seed(tcfg["seed"] + 17)
-    step, log, _ = common.resume(ck_path, {"model": prior}, opt, gen, f"prior {condition}")
+    step, log, ck = common.resume(ck_path, {"model": prior}, opt, gen, f"prior {condition}")
+    done = bool(ck.get("converged"))   # a resumed run whose held-out loss had gone flat stays stopped
+    model = torch.nn.parallel.DistributedDataParallel(prior) if world > 1 else prior
+    z_all = latents(mvae, windows, out_dir, dev) if tcfg.get("cache_latents", True) else None
+    weights = data_mod.balanced_weights(windows, tcfg.get("balance_bins", 5), tcfg.get("balance_min", 50)) \
+        if tcfg.get("balance") else None
     w = tcfg["weights"]
-    bar = common.Progress(steps, f"prior {condition}", start=step)
+    es = tcfg.get("early_stop")
+    probe = HeldOut(condition, held, mvae, text_table, dev) if held is not None and es else None
+    bar = common.Progress(steps, f"prior {condition}", start=step) if rank == 0 else None
     prior.train()
-    t_start = time.time()
-    while step < steps:
+    t_start, first = time.time(), step
+    mine = slice(rank * local, (rank + 1) * local)
+    while not done and step < (stop_at or steps):
         for g in opt.param_groups:
             g["lr"] = common.cosine_lr(step, steps, tcfg["lr"], tcfg.get("warmup", 100))
-        idx = torch.randint(len(windows), (batch,), generator=gen)
+        # Every draw is made for the whole batch on every process, then sliced: the union of the
+        # processes' work is exactly the one-process step.
+        idx = torch.multinomial(weights, batch, replacement=True, generator=gen) if weights is not None \
+            else torch.randint(len(windows), (batch,), generator=gen)
+        cond = condition_batch(condition, windows, idx, text_table, gen)
+        uncond = torch.rand(batch, generator=gen) < tcfg.get("cond_dropout", 0.1)
+        t = torch.randint(cfg.diffusion.steps, (batch,), generator=gen)
+        noise = torch.randn(batch, cfg.mvae.latent, generator=gen)
+        idx, cond, uncond, t, noise = idx[mine], cond[mine].to(dev), uncond[mine].to(dev), t[mine].to(dev), noise[mine].to(dev)
         x = mvae.norm.normalize(windows.batch(idx).to(dev))
-        with torch.no_grad():
-            mu, _ = mvae.encode(x)
-            z0 = mvae.to_diffusion(mu)
+        if z_all is not None:
+            z0 = z_all[idx].to(dev)
+        else:
+            with torch.no_grad():
+                z0 = mvae.to_diffusion(mvae.encode(x)[0])
         hist, target = x[:, :H], x[:, H:]
-        cond = condition_batch(condition, windows, idx, text_table, gen).to(dev)
-        uncond = (torch.rand(batch, generator=gen) < tcfg.get("cond_dropout", 0.1)).to(dev)
-        t = torch.randint(cfg.diffusion.steps, (batch,), generator=gen).to(dev)
-        z_t = q_sample(z0, t, torch.randn(z0.shape, generator=gen).to(dev), abar)
-        z0_hat = prior(cond, t, hist, z_t, uncond=uncond)
+        z_t = q_sample(z0, t, noise, abar)
+        z0_hat = model(cond, t, hist, z_t, uncond=uncond)
         huber = Fn.smooth_l1_loss(z0_hat, z0)
         # The decoded-motion terms back-propagate through the frozen decoder, which costs more than
-        # the prior itself: they see the first `decode_batch` samples (already random) of the batch.
-        d = min(batch, tcfg.get("decode_batch", batch))
-        rec = mvae.decode(mvae.from_diffusion(z0_hat[:d]), hist[:d])
-        recon = ((rec - target[:d]) ** 2).mean()
-        terms = motion_terms(rec, target[:d], hist[:d], mvae.norm)
+        # the prior itself: they see every `every`-th sample.
+        d = slice(0, local, every)
+        rec = mvae.decode(mvae.from_diffusion(z0_hat[d]), hist[d])
+        recon = ((rec - target[d]) ** 2).mean()
+        terms = motion_terms(rec, target[d], hist[d], mvae.norm, floor=w.get("floor", 0.0) > 0)
         loss = huber + w["recon"] * recon + w["fk"] * terms["fk"] + w["tdiff"] * terms["tdiff"]
+        if "floor" in terms:
+            loss = loss + w["floor"] * terms["floor"]
         opt.zero_grad(set_to_none=True)
         loss.backward()
         torch.nn.utils.clip_grad_norm_(prior.parameters(), 1.0)
         opt.step()
         step += 1
         info = {"loss": loss.item(), "huber": huber.item(), "recon": recon.item(), "fk": terms["fk"].item()}
-        bar.update(step, info)
-        if step % log_every == 0 or step == steps:
+        if "floor" in terms:
+            info["floor"] = terms["floor"].item()
+        if bar:
+            bar.update(step, info)
+        stop = False
+        if probe is not None and step % es["every"] == 0:
+            info["held_out"] = probe.loss(prior, abar)
+        if step % log_every == 0 or step == steps or "held_out" in info:
             log.add(step, **info)
-        if step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
-            common.checkpoint(ck_path, {"model": prior}, opt, gen, step, log)
+        if probe is not None and "held_out" in info:
+            stop = converged(log, es["every"], es["patience"], es["min_delta"])
+        if stop or step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
+            common.checkpoint(ck_path, {"model": prior}, opt, gen, step, log, converged=stop)
             log.write(out_dir, f"prior_{condition}")
+        if stop:
+            if rank == 0:
+                print(f"[prior {condition}] held-out loss flat (no gain > {es['min_delta']:.1%} over {es['patience']} "
+                      f"evaluations every {es['every']} steps): stopped at step {step}", flush=True)
+            break
     prior.eval()
-    print(f"[prior {condition}] done: {steps} steps, {(time.time() - t_start) / 60:.1f} min this run", flush=True)
+    if rank == 0:
+        el = time.time() - t_start
+        print(f"[prior {condition}] {step} of {steps} steps, {el / 60:.1f} min this run "
+              f"({(step - first) / max(el, 1e-9):.2f} steps/s)", flush=True)
     return prior
