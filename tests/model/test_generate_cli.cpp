@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "pamor/affect/va_labeller.hpp"
+#include "pamor/io/json.hpp"
 #include "pamor/io/safetensors.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/motion/motion_csv.hpp"
@@ -139,6 +140,89 @@ TEST(GenerateCli, GuidanceWeightsSelectThePriors) {
   EXPECT_NE(r.output.find("guidance: text 5, valence 2, arousal 2"), std::string::npos) << r.output;
   ASSERT_EQ(run(base + " --valence 0.8 --out " + dir.file("d.csv")).status, 0);
   EXPECT_NE(slurp(dir.file("c.csv")), slurp(dir.file("d.csv")));
+}
+
+// --batch runs each job as the single command with the same arguments would: the same CSV, byte
+// for byte, and the same measured affect (printed there with 2 decimals) and clamped count.
+TEST(GenerateCli, BatchEqualsSingleRuns) {
+  TempDir dir;
+  struct Job {
+    std::string json, single;
+  };
+  const std::vector<Job> jobs = {
+      {R"({"prompt": "wave right hand", "valence": 0.7, "arousal": -0.4, "seed": 3, "seconds": 2, "out": ")" + dir.file("b0.csv") + "\"}",
+       "--prompt \"wave right hand\" --valence 0.7 --arousal -0.4 --seed 3 --seconds 2"},
+      {R"({"prompt": "walk", "arousal": 0.5, "seed": 8, "seconds": 1.6, "guidance": [3, 0, 4.5], "out": ")" + dir.file("b1.csv") + "\"}",
+       "--prompt walk --arousal 0.5 --seed 8 --seconds 1.6 --guidance 3,0,4.5"},
+      {R"({"prompt": "wave right hand", "valence": -0.2, "out": ")" + dir.file("b2.csv") + "\"}", "--prompt \"wave right hand\" --valence -0.2"},
+  };
+  std::string text;
+  for (const Job& j : jobs) text += j.json + "\n";
+  const std::string results = dir.file("r.jsonl");
+  const Result b = run("--model " + kModel + " --batch " + dir.write("jobs.jsonl", text) + " --results " + results);
+  ASSERT_EQ(b.status, 0) << b.output;
+  std::istringstream lines(slurp(results));
+  std::string line;
+  std::size_t i = 0;
+  for (; std::getline(lines, line); ++i) {
+    ASSERT_LT(i, jobs.size()) << line;
+    const pamor::json::Value rec = pamor::json::parse(line, "results line");
+    EXPECT_EQ(rec.at("job").as_number(), double(i));
+    const std::string csv = dir.file("s" + std::to_string(i) + ".csv");
+    const Result s = run("--model " + kModel + " " + jobs[i].single + " --out " + csv);
+    ASSERT_EQ(s.status, 0) << s.output;
+    EXPECT_EQ(slurp(csv), slurp(dir.file("b" + std::to_string(i) + ".csv"))) << i;
+    const std::vector<Row> rows = table(s.output);
+    const pamor::json::Value::Array& prims = rec.at("primitives").as_array();
+    ASSERT_EQ(prims.size(), rows.size()) << i;
+    for (std::size_t k = 0; k < rows.size(); ++k) {
+      EXPECT_NEAR(prims[k].at("v").as_number(), rows[k].v_meas, 0.005 + 1e-9) << i << " " << k;
+      EXPECT_NEAR(prims[k].at("a").as_number(), rows[k].a_meas, 0.005 + 1e-9) << i << " " << k;
+    }
+    const std::size_t at = s.output.find(" joint values clamped");
+    ASSERT_NE(at, std::string::npos) << s.output;
+    const std::size_t from = s.output.rfind(' ', at - 1) + 1;
+    EXPECT_EQ(rec.at("clamped").as_number(), std::stod(s.output.substr(from, at - from))) << i;
+    EXPECT_NE(s.output.find("guidance: text " + pamor::json::number(rec.at("guidance").as_array()[0].as_number())), std::string::npos)
+        << s.output;
+    EXPECT_EQ(rec.at("ms").as_array().size(), 3u);
+  }
+  EXPECT_EQ(i, jobs.size());
+  EXPECT_EQ(pamor::json::parse(slurp(results).substr(0, slurp(results).find('\n'))).at("guidance").as_array()[1].as_number(), 2.0);
+}
+
+TEST(GenerateCli, BadBatchFilesFailCleanly) {
+  TempDir dir;
+  const std::string results = dir.file("r.jsonl");
+  struct Case {
+    std::string jobs;
+    std::string message;
+  };
+  const std::vector<Case> cases = {
+      {"{\"prompt\": \"walk\"}\nnot json\n", "b.jsonl:2: column 1"},
+      {"{\"prompt\": \"walk\", \"speed\": 2}\n", "b.jsonl:1: unknown key \"speed\""},
+      {"{\"prompt\": \"walk\"}\n\n{\"prompt\": \"walk\", \"valence\": 3}\n", "b.jsonl:3: \"valence\" must be a number in [-1, 1]"},
+      {"{\"valence\": 0.5}\n", "b.jsonl:1: no \"prompt\""},
+      {"", "b.jsonl: no jobs"},
+      {"[1, 2]\n", "b.jsonl:1: a job is a JSON object"},
+      {"{\"prompt\": \"walk\", \"guidance\": [5, 2]}\n", "\"guidance\" must be [text, valence, arousal]"},
+      {"{\"prompt\": \"walk\", \"seed\": 1.5}\n", "\"seed\" must be a whole number"},
+  };
+  for (const Case& c : cases) {
+    const Result r = run("--model " + kModel + " --batch " + dir.write("b.jsonl", c.jobs) + " --results " + results);
+    EXPECT_EQ(r.status, 1) << c.jobs << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.jobs << "\n" << r.output;
+    EXPECT_FALSE(exists(results)) << c.jobs;
+    EXPECT_FALSE(exists(results + ".partial")) << c.jobs;
+  }
+  const std::string ok = "--model " + kModel + " --batch " + dir.write("ok.jsonl", "{\"prompt\": \"walk\"}\n");
+  for (const std::string& extra : {std::string(" --results " + results + " --prompt walk"), " --results " + results + " --out x.csv",
+                                   std::string(" --results " + results + " --seed 2"), std::string("")}) {
+    const Result r = run(ok + extra);
+    EXPECT_EQ(r.status, 2) << extra << "\n" << r.output;
+    EXPECT_FALSE(exists(results)) << extra;
+  }
+  EXPECT_EQ(run("--model " + kModel + " --prompt walk --out " + dir.file("o.csv") + " --results " + results).status, 2);
 }
 
 // The shipped trained model through the README's Quick start command: plausible motion, and the

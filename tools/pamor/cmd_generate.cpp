@@ -1,4 +1,6 @@
 // pamor generate: the main job (the rollout itself is generate_command.hpp, compiled per preset).
+#include <string>
+
 #include "args.hpp"
 #include "commands.hpp"
 #include "model_commands.hpp"
@@ -9,10 +11,19 @@ namespace pamor::cli {
 int cmd_generate(int argc, char** argv) {
   const Args args(argc, argv,
                   {"--model", "--prompt", "--valence", "--arousal", "--seconds", "--seed", "--out", "--fps", "--script",
-                   "--threads", "--tokenizer", "--guidance"},
+                   "--threads", "--tokenizer", "--guidance", "--batch", "--results"},
                   {});
-  args.str("--out");  // usage errors before the model is read
-  args.str("--prompt");
+  // Usage errors before the model is read.
+  if (args.has("--batch")) {
+    // A batch takes every rollout's conditions from its jobs file.
+    for (const char* single : {"--prompt", "--out", "--valence", "--arousal", "--seconds", "--seed", "--script", "--guidance"})
+      if (args.has(single)) throw UsageError(std::string(single) + " is for a single rollout; with --batch each job sets its own");
+    args.str("--results");
+  } else {
+    if (args.has("--results")) throw UsageError("--results goes with --batch");
+    args.str("--out");
+    args.str("--prompt");
+  }
   return with_model_preset(args.str("--model"), [&](auto preset) { return run_generate<decltype(preset)>(args); });
 }
 

@@ -1,22 +1,27 @@
 // pamor generate, per preset: rolls a model out for --seconds, applying a script of edits at
-// primitive boundaries, and reports per primitive the commanded and the measured valence/arousal.
+// primitive boundaries, and reports per primitive the commanded and the measured valence/arousal;
+// --batch runs the jobs of a file (generate_jobs.hpp) on one loaded model through the same rollout.
 // Included only by preset_<name>.cpp (model_commands.hpp says why).
 #pragma once
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "args.hpp"
+#include "generate_jobs.hpp"
 #include "model_commands.hpp"
 #include "pamor/affect/va_labeller.hpp"
 #include "pamor/generator.hpp"
 #include "pamor/io/json.hpp"
+#include "pamor/io/numeric_csv.hpp"
 #include "pamor/motion/motion_csv.hpp"
 #include "pamor/motion/resample.hpp"
 
@@ -98,10 +103,169 @@ inline RobotPose<float> standing_pose() {
   return p;
 }
 
+/// What one rollout is asked for: the conditions at its start, how long, the edits during it.
+struct RolloutSpec {
+  std::string prompt;
+  double valence = 0.0, arousal = 0.0;
+  std::uint64_t seed = 1;
+  std::size_t primitives = 1;
+  std::vector<Edit> edits;
+};
+
+/// One primitive of a rollout: the commanded affect and the labeller's measure of the motion.
+struct MeasuredPrimitive {
+  double t = 0.0;                   ///< start time (s)
+  double valence = 0.0, arousal = 0.0;  ///< commanded
+  double v = 0.0, a = 0.0;           ///< measured
+  bool prompt_changed = false;
+  std::string prompt;
+};
+
+struct Rollout {
+  Motion motion;                    ///< 20 Hz
+  std::vector<MeasuredPrimitive> primitives;
+  std::vector<double> ms;           ///< per primitive, next() alone
+  std::size_t clamped = 0;
+  std::size_t edits_applied = 0;
+};
+
+inline std::size_t primitives_for(double seconds) {
+  return std::max<std::size_t>(1, std::size_t(std::ceil(seconds / kPrimitiveSeconds - 1e-9)));
+}
+
+/// Sorted copy: min, median (upper), max.
+inline std::array<double, 3> min_median_max(std::vector<double> ms) {
+  std::sort(ms.begin(), ms.end());
+  return {ms.front(), ms[ms.size() / 2], ms.back()};
+}
+
+/// Rolls `gen` out from the standing pose with `spec.seed`, applying the edits at primitive
+/// boundaries, and measures each primitive with the labeller and the model's statistics (over its 8
+/// frames with the 2 before as history). The guidance is whatever `gen` holds. `on_primitive` sees
+/// each primitive as it is measured. The single and the batch mode both run this, so a batch job
+/// gives exactly the motion of the single run with the same arguments.
+template <class Preset, class OnPrimitive>
+Rollout rollout(Generator<Preset>& gen, const RolloutSpec& spec, const G1Kinematics<double>& fk, OnPrimitive&& on_primitive) {
+  std::string prompt = spec.prompt;
+  double valence = spec.valence, arousal = spec.arousal;
+  gen.set_prompt(prompt);
+  gen.set_valence(float(valence));
+  gen.set_arousal(float(arousal));
+  gen.set_seed(spec.seed);
+  const RobotPose<float> start = standing_pose();
+  gen.reset(start);
+
+  Rollout r;
+  r.motion.fps = kFeatureFps;
+  r.motion.frames.reserve(spec.primitives * model::kFutureFrames);
+  r.primitives.reserve(spec.primitives);
+  r.ms.reserve(spec.primitives);
+  std::vector<Pose> window(affect::kHistoryFrames, to_double(start));
+  const std::vector<Edit>& edits = spec.edits;
+  std::size_t next_edit = 0;
+  for (std::size_t k = 0; k < spec.primitives; ++k) {
+    const double t0 = double(k) * kPrimitiveSeconds;
+    bool prompt_changed = k == 0;
+    for (; next_edit < edits.size() && edits[next_edit].t <= t0 + 1e-9; ++next_edit) {
+      const Edit& e = edits[next_edit];
+      if (!e.prompt.empty() && e.prompt != prompt) {
+        prompt = e.prompt;
+        gen.set_prompt(prompt);  // encodes once per new prompt (cached)
+        prompt_changed = true;
+      }
+      // Live commands are clamped, not refused: the robot keeps moving.
+      if (std::isfinite(e.valence)) valence = std::clamp(e.valence, -1.0, 1.0), gen.set_valence(float(valence));
+      if (std::isfinite(e.arousal)) arousal = std::clamp(e.arousal, -1.0, 1.0), gen.set_arousal(float(arousal));
+    }
+    const auto t_begin = std::chrono::steady_clock::now();
+    const Primitive& p = gen.next();
+    r.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count());
+    r.clamped += p.clamped_joints;
+    window.resize(affect::kHistoryFrames);
+    for (const auto& f : p.frames) window.push_back(to_double(f));
+    const std::vector<affect::Cues> cues = affect::compute_cues(window, kFeatureFps, fk, "generated primitive");
+    double v = 0.0, a = 0.0;
+    for (const affect::Cues& c : cues) {
+      const affect::VaLabel l = affect::label_frame(c, gen.va_stats());
+      v += l.v, a += l.a;
+    }
+    v /= double(cues.size()), a /= double(cues.size());
+    r.primitives.push_back({t0, valence, arousal, v, a, prompt_changed, prompt_changed ? prompt : std::string()});
+    on_primitive(k, r.primitives.back());
+    r.motion.frames.insert(r.motion.frames.end(), window.begin() + affect::kHistoryFrames, window.end());
+    window.erase(window.begin(), window.end() - affect::kHistoryFrames);
+  }
+  r.edits_applied = next_edit;
+  return r;
+}
+
+/// The shortest text that reads back as the same float (guidance weights as they were given).
+inline std::string float_text(float x) {
+  char buf[32];
+  for (int precision = 1; precision <= 9; ++precision) {
+    std::snprintf(buf, sizeof buf, "%.*g", precision, double(x));
+    if (std::strtof(buf, nullptr) == x) break;
+  }
+  return buf;
+}
+
+/// One results line: the job's conditions and what was measured, per primitive.
+inline std::string result_line(std::size_t i, const GenerateJob& job, const diffusion::Guidance& g, const Rollout& r) {
+  const std::array<double, 3> ms = min_median_max(r.ms);
+  auto rounded = [](double x) { return json::number(std::round(x * 1000.0) / 1000.0); };
+  std::string s = "{\"job\":" + std::to_string(i) + ",\"prompt\":" + json::quote(job.prompt) + ",\"valence\":" + json::number(job.valence) +
+                  ",\"arousal\":" + json::number(job.arousal) + ",\"seed\":" + std::to_string(job.seed) + ",\"guidance\":[" +
+                  float_text(g.text) + "," + float_text(g.valence) + "," + float_text(g.arousal) + "],\"clamped\":" +
+                  std::to_string(r.clamped) + ",\"ms\":[" + rounded(ms[0]) + "," + rounded(ms[1]) + "," + rounded(ms[2]) +
+                  "],\"primitives\":[";
+  for (std::size_t k = 0; k < r.primitives.size(); ++k)
+    s += (k ? ",{\"v\":" : "{\"v\":") + json::number(r.primitives[k].v) + ",\"a\":" + json::number(r.primitives[k].a) + "}";
+  return s + "]}";
+}
+
+/// pamor generate --batch: every job is a rollout from the standing pose with its own seed, as a
+/// single run with the same arguments would do it, on one loaded model.
+template <class Preset> int run_generate_batch(const Args& args) {
+  const std::string jobs_path = args.str("--batch");
+  const std::vector<GenerateJob> jobs = read_jobs(jobs_path);  // all of it checked before the model loads
+  typename Generator<Preset>::Options opt;
+  opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
+  if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
+  const double fps_out = args.has("--fps") ? args.number("--fps", true) : kFeatureFps;
+  auto gen = Generator<Preset>::load(args.str("--model"), opt);
+  const diffusion::Guidance model_guidance = gen->guidance();
+  for (const GenerateJob& job : jobs) gen->encode_prompt(job.prompt);  // a prompt it cannot take fails before any rollout
+  AtomicFileWriter results(args.str("--results"));                  // and so does a results path it cannot write
+
+  const G1Kinematics<double> fk;
+  const auto t_begin = std::chrono::steady_clock::now();
+  std::size_t primitives = 0;
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    const GenerateJob& job = jobs[i];
+    gen->set_guidance(job.guidance.value_or(model_guidance));
+    RolloutSpec spec;
+    spec.prompt = job.prompt;
+    spec.valence = job.valence, spec.arousal = job.arousal;
+    spec.seed = job.seed;
+    spec.primitives = primitives_for(job.seconds);
+    const Rollout r = rollout(*gen, spec, fk, [](std::size_t, const MeasuredPrimitive&) {});
+    primitives += spec.primitives;
+    if (!job.out.empty()) write_motion_csv(job.out, fps_out == kFeatureFps ? r.motion : resample(r.motion, fps_out));
+    results.stream() << result_line(i, job, gen->guidance(), r) << '\n';
+    if ((i + 1) % 100 == 0 || i + 1 == jobs.size())
+      std::fprintf(stderr, "pamor generate: %zu/%zu rollouts, %.1f s\n", i + 1, jobs.size(),
+                   std::chrono::duration<double>(std::chrono::steady_clock::now() - t_begin).count());
+  }
+  results.commit();
+  std::printf("%zu rollouts (%zu primitives) -> %s\n", jobs.size(), primitives, args.str("--results").c_str());
+  return 0;
+}
+
 }  // namespace generate_detail
 
 template <class Preset> int run_generate(const Args& args) {
   using namespace generate_detail;
+  if (args.has("--batch")) return run_generate_batch<Preset>(args);
   typename Generator<Preset>::Options opt;
   opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
@@ -117,72 +281,30 @@ template <class Preset> int run_generate(const Args& args) {
 
   const double seconds = args.has("--seconds") ? args.number("--seconds", true) : 10.0;
   if (seconds > 24 * 3600.0) throw UsageError("--seconds must be at most 86400");
-  const std::size_t primitives = std::max<std::size_t>(1, std::size_t(std::ceil(seconds / kPrimitiveSeconds - 1e-9)));
+  RolloutSpec spec;
+  spec.primitives = primitives_for(seconds);
   const double fps_out = args.has("--fps") ? args.number("--fps", true) : kFeatureFps;
-  std::vector<Edit> edits = args.has("--script") ? read_script(args.str("--script")) : std::vector<Edit>{};
+  if (args.has("--script")) spec.edits = read_script(args.str("--script"));
+  spec.prompt = args.str("--prompt");
+  spec.valence = unit_value(args, "--valence", 0.0), spec.arousal = unit_value(args, "--arousal", 0.0);
+  spec.seed = std::uint64_t(args.integer("--seed", 1, 0, (1LL << 53)));
 
-  std::string prompt = args.str("--prompt");
-  double valence = unit_value(args, "--valence", 0.0), arousal = unit_value(args, "--arousal", 0.0);
-  gen->set_prompt(prompt);
-  gen->set_valence(float(valence));
-  gen->set_arousal(float(arousal));
-  gen->set_seed(std::uint64_t(args.integer("--seed", 1, 0, (1LL << 53))));
-  const RobotPose<float> start = standing_pose();
-  gen->reset(start);
-
-  Motion out;
-  out.fps = kFeatureFps;
-  out.frames.reserve(primitives * model::kFutureFrames);
-  // The labeller measures each primitive over its 8 frames with the 2 before as history.
-  std::vector<Pose> window(affect::kHistoryFrames, to_double(start));
   const G1Kinematics<double> fk;
-  std::vector<double> ms;
-  std::size_t next_edit = 0, clamped = 0;
   std::printf("guidance: text %.3g, valence %.3g, arousal %.3g\n", double(gen->guidance().text), double(gen->guidance().valence),
               double(gen->guidance().arousal));
   std::printf("primitive   t(s)  valence cmd/meas  arousal cmd/meas  prompt\n");
-  for (std::size_t k = 0; k < primitives; ++k) {
-    const double t0 = double(k) * kPrimitiveSeconds;
-    bool prompt_changed = k == 0;
-    for (; next_edit < edits.size() && edits[next_edit].t <= t0 + 1e-9; ++next_edit) {
-      const Edit& e = edits[next_edit];
-      if (!e.prompt.empty() && e.prompt != prompt) {
-        prompt = e.prompt;
-        gen->set_prompt(prompt);  // encodes once per new prompt (cached)
-        prompt_changed = true;
-      }
-      // Live commands are clamped, not refused: the robot keeps moving.
-      if (std::isfinite(e.valence)) valence = std::clamp(e.valence, -1.0, 1.0), gen->set_valence(float(valence));
-      if (std::isfinite(e.arousal)) arousal = std::clamp(e.arousal, -1.0, 1.0), gen->set_arousal(float(arousal));
-    }
-    const auto t_begin = std::chrono::steady_clock::now();
-    const Primitive& p = gen->next();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count());
-    clamped += p.clamped_joints;
-    window.resize(affect::kHistoryFrames);
-    for (const auto& f : p.frames) window.push_back(to_double(f));
-    const std::vector<affect::Cues> cues = affect::compute_cues(window, kFeatureFps, fk, "generated primitive");
-    double v = 0.0, a = 0.0;
-    for (const affect::Cues& c : cues) {
-      const affect::VaLabel l = affect::label_frame(c, gen->va_stats());
-      v += l.v, a += l.a;
-    }
-    v /= double(cues.size()), a /= double(cues.size());
-    std::printf("%9zu %6.1f  %+5.2f / %+5.2f    %+5.2f / %+5.2f    %s\n", k, t0, valence, v, arousal, a,
-                prompt_changed ? prompt.c_str() : "");
-    out.frames.insert(out.frames.end(), window.begin() + affect::kHistoryFrames, window.end());
-    window.erase(window.begin(), window.end() - affect::kHistoryFrames);
-  }
-  if (next_edit < edits.size())
-    std::fprintf(stderr, "pamor generate: %zu script edit(s) after the end (%.1f s) not applied\n", edits.size() - next_edit,
-                 double(primitives) * kPrimitiveSeconds);
-  std::vector<double> sorted = ms;
-  std::sort(sorted.begin(), sorted.end());
+  const Rollout r = rollout(*gen, spec, fk, [](std::size_t k, const MeasuredPrimitive& m) {
+    std::printf("%9zu %6.1f  %+5.2f / %+5.2f    %+5.2f / %+5.2f    %s\n", k, m.t, m.valence, m.v, m.arousal, m.a, m.prompt.c_str());
+  });
+  if (r.edits_applied < spec.edits.size())
+    std::fprintf(stderr, "pamor generate: %zu script edit(s) after the end (%.1f s) not applied\n", spec.edits.size() - r.edits_applied,
+                 double(spec.primitives) * kPrimitiveSeconds);
+  const std::array<double, 3> ms = min_median_max(r.ms);
   std::printf("%zu primitives (%.1f s of motion), %zu joint values clamped to their limits; ms per primitive "
               "min %.1f / median %.1f / max %.1f (%zu thread%s)\n",
-              primitives, double(primitives) * kPrimitiveSeconds, clamped, sorted.front(), sorted[sorted.size() / 2], sorted.back(),
-              opt.threads, opt.threads == 1 ? "" : "s");
-  write_motion_csv(args.str("--out"), fps_out == kFeatureFps ? out : resample(out, fps_out));
+              spec.primitives, double(spec.primitives) * kPrimitiveSeconds, r.clamped, ms[0], ms[1], ms[2], opt.threads,
+              opt.threads == 1 ? "" : "s");
+  write_motion_csv(args.str("--out"), fps_out == kFeatureFps ? r.motion : resample(r.motion, fps_out));
   return 0;
 }
 

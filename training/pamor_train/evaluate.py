@@ -2,11 +2,13 @@
 docs/results.md. Not a test: it measures and reports, whatever the numbers are.
 
   /usr/bin/python3 -m pamor_train.evaluate --pamor build/tools/pamor --model weights/pamor-small \
-      --corpus corpus --out eval [--jobs 2] [--seeds 3] [--grid 7] [--seconds 4]
+      --corpus corpus --out eval [--jobs 2] [--seeds 3] [--grid 7] [--seconds 4] [--guidance T,V,A] \
+      [--prompts-split held_out|train]
 
-1. Affect control: every held-out action class's canonical prompt x a grid x grid of commanded
-   (valence, arousal) in [-0.8, 0.8] x seeds; each rollout is measured back by the labeller
-   (`pamor generate` prints the measured label per primitive) over its primitives after the first
+1. Affect control: every held-out (or, with --prompts-split train, training) action class's
+   canonical prompt x a grid x grid of commanded (valence, arousal) in [-0.8, 0.8] x seeds, run as
+   `pamor generate --batch` in --jobs processes; each rollout is measured back by the labeller
+   (`pamor generate` reports the measured label per primitive) over its primitives after the first
    `--skip` (the start from the standing pose). Per axis: least-squares slope of measured on
    commanded, Spearman rho; cross-axis rho (commanded valence vs measured arousal and vice versa),
    pooled over prompts and, as a diagnosis, with each prompt's mean removed.
@@ -15,6 +17,8 @@ docs/results.md. Not a test: it measures and reports, whatever the numbers are.
    height range, foot sliding while in contact, joint jerk.
 3. Speed of `pamor generate` per primitive (its own min/median/max) beside `pamor bench` for the
    same preset in the same run (floor = weight bytes / read bandwidth).
+
+--guidance T,V,A is passed to every rollout (default: the model's own weights).
 
 Writes OUT/results.json, OUT/results.md (the tables), OUT/affect_control.png."""
 import argparse
@@ -38,11 +42,13 @@ FPS = 20.0
 
 
 def run_generate(pamor: str, model: str, prompt: str, valence: float, arousal: float, seed: int, seconds: float,
-                 out_csv: str, script: str = None) -> dict:
+                 out_csv: str, script: str = None, guidance: List[float] = None) -> dict:
     cmd = [pamor, "generate", "--model", model, "--prompt", prompt, "--valence", f"{valence:.4f}",
            "--arousal", f"{arousal:.4f}", "--seed", str(seed), "--seconds", f"{seconds:g}", "--out", out_csv]
     if script:
         cmd += ["--script", script]
+    if guidance:
+        cmd += ["--guidance", ",".join(f"{w:g}" for w in guidance)]
     r = subprocess.run(cmd, capture_output=True, text=True)
     if r.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed ({r.returncode}): {r.stderr.strip()}")
@@ -59,6 +65,22 @@ def run_generate(pamor: str, model: str, prompt: str, valence: float, arousal: f
     if summary is None or len(rows) != summary["primitives"]:
         raise RuntimeError(f"{' '.join(cmd)}: unexpected output:\n{r.stdout}")
     return {"rows": rows, **summary}
+
+
+def run_batch(pamor: str, model: str, jobs: List[dict], jobs_path: str, results_path: str) -> List[dict]:
+    """`pamor generate --batch`: one rollout per job on one loaded model; its results, in job order.
+    Its progress goes to stderr as it runs."""
+    with open(jobs_path, "w", encoding="utf-8") as f:
+        f.writelines(json.dumps(j) + "\n" for j in jobs)
+    cmd = [pamor, "generate", "--model", model, "--batch", jobs_path, "--results", results_path]
+    r = subprocess.run(cmd, stdout=subprocess.DEVNULL)
+    if r.returncode != 0:
+        raise RuntimeError(f"{' '.join(cmd)} failed ({r.returncode}); its message is above")
+    with open(results_path, encoding="utf-8") as f:
+        results = [json.loads(line) for line in f]
+    if len(results) != len(jobs):
+        raise RuntimeError(f"{results_path}: {len(results)} results for {len(jobs)} jobs")
+    return results
 
 
 def spearman(x, y) -> float:
@@ -85,34 +107,38 @@ def slope(x, y) -> float:
     return float((xc * (y - y.mean())).sum() / (xc * xc).sum())
 
 
-def heldout_prompts(corpus_dir: str) -> List[str]:
+def canonical_prompts(corpus_dir: str, split: str = "held_out") -> List[str]:
+    """The first prompt of every action class with segments in `split` (held_out or train)."""
     with open(os.path.join(corpus_dir, "manifest.json"), encoding="utf-8") as f:
         actions = json.load(f)["actions"]
     with open(os.path.join(corpus_dir, "sequences.json"), encoding="utf-8") as f:
         seqs = json.load(f)
-    present = sorted({s["action"] for s in seqs if s["split"] == "held_out" and s["kind"] == "segment"})
+    present = sorted({s["action"] for s in seqs if s["split"] == split and s["kind"] == "segment"})
     return [actions[a]["prompts"][0] for a in present]
 
 
 def affect_grid(a, prompts, tmp) -> dict:
     levels = np.linspace(-0.8, 0.8, a.grid)
-    jobs = [(p, float(v), float(ar), s) for p in prompts for v in levels for ar in levels for s in range(1, a.seeds + 1)]
+    jobs = [{"prompt": p, "valence": float(v), "arousal": float(ar), "seed": s, "seconds": a.seconds}
+            for p in prompts for v in levels for ar in levels for s in range(1, a.seeds + 1)]
+    if a.guidance:
+        for j in jobs:
+            j["guidance"] = a.guidance
+    # --jobs processes, each a contiguous chunk of the jobs, so the results stay in job order.
+    bounds = np.linspace(0, len(jobs), max(1, min(a.jobs, len(jobs))) + 1).astype(int)
+
+    def chunk(c):
+        return run_batch(a.pamor, a.model, jobs[bounds[c]:bounds[c + 1]], os.path.join(tmp, f"grid{c}.jsonl"),
+                         os.path.join(tmp, f"grid{c}.results.jsonl"))
+
+    with cf.ThreadPoolExecutor(len(bounds) - 1) as ex:
+        measured = [r for rs in ex.map(chunk, range(len(bounds) - 1)) for r in rs]
+    print(f"[evaluate] affect grid {len(jobs)}/{len(jobs)}", file=sys.stderr, flush=True)
     results = []
-
-    def one(numbered):
-        i, (p, v, ar, s) = numbered
-        csv = os.path.join(tmp, f"grid{i}.csv")
-        out = run_generate(a.pamor, a.model, p, v, ar, s, a.seconds, csv)
-        os.remove(csv)
-        kept = out["rows"][a.skip:]
-        return {"prompt": p, "v_cmd": v, "a_cmd": ar, "seed": s,
-                "v": float(np.mean([r["v"] for r in kept])), "a": float(np.mean([r["a"] for r in kept]))}
-
-    with cf.ThreadPoolExecutor(a.jobs) as ex:
-        for i, r in enumerate(ex.map(one, enumerate(jobs))):
-            results.append(r)
-            if (i + 1) % 100 == 0 or i + 1 == len(jobs):
-                print(f"[evaluate] affect grid {i + 1}/{len(jobs)}", file=sys.stderr, flush=True)
+    for j, m in zip(jobs, measured):
+        kept = m["primitives"][a.skip:]
+        results.append({"prompt": j["prompt"], "v_cmd": j["valence"], "a_cmd": j["arousal"], "seed": j["seed"],
+                        "v": float(np.mean([p["v"] for p in kept])), "a": float(np.mean([p["a"] for p in kept]))})
     vc, ac = np.array([r["v_cmd"] for r in results]), np.array([r["a_cmd"] for r in results])
     vm, am = np.array([r["v"] for r in results]), np.array([r["a"] for r in results])
     # Within-prompt: each prompt's mean measured value removed (the action's own posture and energy).
@@ -175,7 +201,7 @@ def plausibility(a, prompts, tmp) -> dict:
         with open(script, "w", encoding="utf-8") as f:
             json.dump(edits, f)
         csv = os.path.join(tmp, f"long{s}.csv")
-        out = run_generate(a.pamor, a.model, prompts[(s - 1) % len(prompts)], 0.0, 0.0, s, 60.0, csv, script)
+        out = run_generate(a.pamor, a.model, prompts[(s - 1) % len(prompts)], 0.0, 0.0, s, 60.0, csv, script, a.guidance)
         m = np.loadtxt(csv, delimiter=",", ndmin=2)
         finite = bool(np.all(np.isfinite(m)))
         q = m[:, 7:]
@@ -218,7 +244,7 @@ def speed(a, tmp) -> dict:
     r = subprocess.run([a.pamor, "bench", "--preset", a.preset, "--threads", "1", "--primitives", "50", "--json"],
                        capture_output=True, text=True, check=True)
     bench = json.loads(r.stdout)
-    g = run_generate(a.pamor, a.model, "wave right hand", 0.5, 0.5, 1, 40.0, os.path.join(tmp, "speed.csv"))
+    g = run_generate(a.pamor, a.model, "wave right hand", 0.5, 0.5, 1, 40.0, os.path.join(tmp, "speed.csv"), guidance=a.guidance)
     return {"bench": bench, "generate_ms": g["ms"], "generate_ratio_to_floor": g["ms"][1] / bench["floor_ms"]}
 
 
@@ -266,7 +292,7 @@ def fmt(x: float) -> str:
 def markdown(res: dict) -> str:
     g = res["affect"]
     out = ["### Affect control", "",
-           f"{len(g['per_prompt'])} held-out prompts x {len(g['levels'])} x {len(g['levels'])} commanded (valence, arousal) "
+           f"{len(g['per_prompt'])} {res['args']['prompts_split'].replace('_', '-')} prompts x {len(g['levels'])} x {len(g['levels'])} commanded (valence, arousal) "
            f"in [-0.8, 0.8] x {res['args']['seeds']} seeds = {len(g['rollouts'])} rollouts of {res['args']['seconds']:g} s, "
            f"measured over primitives {res['args']['skip']}+.", "",
            "| | valence rho | valence slope | arousal rho | arousal slope | cross rho (V cmd, A meas) | cross rho (A cmd, V meas) |",
@@ -308,12 +334,22 @@ def markdown(res: dict) -> str:
     return "\n".join(out) + "\n"
 
 
+def guidance_weights(text: str) -> List[float]:
+    try:
+        w = [float(x) for x in text.split(",")]
+    except ValueError:
+        w = []
+    if len(w) != 3 or not all(0.0 <= x <= 20.0 for x in w):
+        raise argparse.ArgumentTypeError(f"needs 3 weights in [0, 20] separated by commas, got '{text}'")
+    return w
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(prog="python3 -m pamor_train.evaluate", description=__doc__,
                                  formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--pamor", required=True, help="the pamor executable")
     ap.add_argument("--model", required=True)
-    ap.add_argument("--corpus", required=True, help="for the held-out prompts")
+    ap.add_argument("--corpus", required=True, help="for the canonical prompts")
     ap.add_argument("--out", required=True)
     ap.add_argument("--preset", default="small", help="for the bench beside it")
     ap.add_argument("--jobs", type=int, default=2)
@@ -322,9 +358,13 @@ def main(argv=None) -> int:
     ap.add_argument("--seconds", type=float, default=4.0)
     ap.add_argument("--skip", type=int, default=2, help="primitives not measured at the start of a rollout")
     ap.add_argument("--prompts", type=int, default=0, help="only the first N prompts (quick runs)")
+    ap.add_argument("--prompts-split", choices=("held_out", "train"), default="held_out",
+                    help="the split whose action classes give the canonical prompts")
+    ap.add_argument("--guidance", type=guidance_weights, default=None, metavar="T,V,A",
+                    help="the composer's weights for every rollout, each in [0, 20] (default: the model's)")
     a = ap.parse_args(argv)
     os.makedirs(a.out, exist_ok=True)
-    prompts = heldout_prompts(a.corpus)
+    prompts = canonical_prompts(a.corpus, a.prompts_split)
     if a.prompts:
         prompts = prompts[:a.prompts]
     with tempfile.TemporaryDirectory() as tmp:
