@@ -14,6 +14,10 @@
 // PromptEmbedding over (encode_prompt() off the control thread, set_prompt_embedding() on it).
 // Options::threads > 1 gives the generator a fixed pool of workers, started when it is built; the
 // generator's methods must still be called from one thread at a time.
+// Ground correction (on by default, Options::ground_correction / set_ground_correction()): each
+// emitted pose is raised so that no sole point is below z = 0 (kinematics/ground_contact.hpp); the
+// decoder's feature frames and the history fed back to the model are not touched, so the model
+// rolls out exactly as without it, and only Primitive::frames differ.
 #pragma once
 
 #include <array>
@@ -25,6 +29,7 @@
 
 #include "pamor/diffusion/composer.hpp"
 #include "pamor/kinematics/forward_kinematics.hpp"
+#include "pamor/kinematics/ground_contact.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/model/mvae.hpp"
 #include "pamor/model/prior.hpp"
@@ -43,9 +48,10 @@ struct PromptEmbedding {
 /// One generated primitive: the next 8 frames at 20 Hz.
 struct Primitive {
   std::uint64_t index = 0;                                            ///< 0 for the first after reset()
-  std::array<RobotPose<float>, model::kFutureFrames> frames{};         ///< joint angles clamped to the URDF limits
+  std::array<RobotPose<float>, model::kFutureFrames> frames{};         ///< joint angles clamped to the URDF limits, lifted onto the floor
   std::array<FeatureFrame<float>, model::kFutureFrames> features{};    ///< as decoded, before clamping
   std::uint32_t clamped_joints = 0;   ///< how many joint values were outside their limits and clamped
+  float ground_lift = 0.0f;           ///< the largest lift of a frame onto the floor (m; 0 with the correction off)
   float valence = 0.0f, arousal = 0.0f;  ///< the commanded values it was generated with
 };
 
@@ -61,6 +67,8 @@ template <class Preset> class Generator {
     /// thread that calls next(); N > 1 starts N - 1 workers once, here, which split the big
     /// Linears' output rows with it (results are bit-identical to 1 thread).
     std::size_t threads = 1;
+    /// Raise each emitted pose so that no sole point is below the floor (z = 0).
+    bool ground_correction = true;
   };
 
   /// Loads and checks a model folder; throws pamor::Error with the file at fault.
@@ -102,6 +110,10 @@ template <class Preset> class Generator {
   const diffusion::Guidance& guidance() const noexcept { return guidance_; }
 
   void set_seed(std::uint64_t seed) noexcept { rng_.reseed(seed); }
+
+  /// Turns the lift of emitted poses onto the floor on or off (from the next primitive).
+  void set_ground_correction(bool on) noexcept { ground_correction_ = on; }
+  bool ground_correction() const noexcept { return ground_correction_; }
 
   /// Starts a rollout: the history is the robot standing still at `start`, and the heading
   /// integration continues from its position and yaw.
@@ -153,6 +165,7 @@ template <class Preset> class Generator {
     out.valence = valence_;
     out.arousal = arousal_;
     out.clamped_joints = 0;
+    out.ground_lift = 0.0f;
     for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
       normalizer_.denormalize(frames + r * model::kFeatures, out.features[r].data());
       decode_feature_frame(out.features[r], heading_, out.frames[r]);
@@ -164,6 +177,7 @@ template <class Preset> class Generator {
           q = std::isnan(q) ? 0.0f : std::min(std::max(q, lo), hi);
         }
       }
+      if (ground_correction_) out.ground_lift = std::max(out.ground_lift, lift_onto_ground(out.frames[r], fk_));
     }
     return out;
   }
@@ -202,6 +216,7 @@ template <class Preset> class Generator {
       arousal_prior_ = std::make_unique<model::ScalarPrior<Motion>>(*folder_.prior_arousal, pool);
     }
     schedule_ = folder_.schedule();
+    ground_correction_ = options.ground_correction;
     composer_ = diffusion::Composer<Motion>(text_prior_.get(), valence_prior_.get(), arousal_prior_.get());
     guidance_ = folder_.default_guidance;
     composer_scratch_ = std::make_unique<typename diffusion::Composer<Motion>::Scratch>();
@@ -240,6 +255,7 @@ template <class Preset> class Generator {
   std::array<float, model::kHistoryFrames * model::kFeatures> history_{};
   HeadingState<float> heading_;
   std::uint64_t next_index_ = 0;
+  bool ground_correction_ = true;
   Primitive primitive_;
 };
 

@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -17,6 +18,7 @@
 #include "pamor/affect/va_labeller.hpp"
 #include "pamor/io/json.hpp"
 #include "pamor/io/safetensors.hpp"
+#include "pamor/kinematics/ground_contact.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/motion/motion_csv.hpp"
 #include "pamor/util/sha256.hpp"
@@ -123,6 +125,43 @@ TEST(GenerateCli, ScriptEditsMeasuredAffectAndDeterminism) {
   // --fps resamples: 64 frames at 20 Hz span 3.15 s -> 158 frames at 50 Hz.
   ASSERT_EQ(run(base + " --seed 3 --fps 50 --out " + dir.file("d.csv")).status, 0);
   EXPECT_EQ(pamor::read_motion_csv(dir.file("d.csv"), 50.0).frames.size(), 158u);
+}
+
+// By default every written frame stands on or above the floor; --no-ground-correction writes the
+// poses as decoded (the same motion but for the root heights of the frames that were lifted).
+TEST(GenerateCli, GroundCorrection) {
+  TempDir dir;
+  const std::string base = "--model " + kModel + " --prompt walk --seconds 4 --seed 5 --valence -0.3";
+  const Result on = run(base + " --out " + dir.file("on.csv"));
+  ASSERT_EQ(on.status, 0) << on.output;
+  const std::size_t at = on.output.find("frames lifted onto the floor by up to ");
+  ASSERT_NE(at, std::string::npos) << on.output;
+  const double most = std::stod(on.output.substr(at + std::strlen("frames lifted onto the floor by up to ")));
+  const Result off = run(base + " --no-ground-correction --out " + dir.file("off.csv"));
+  ASSERT_EQ(off.status, 0) << off.output;
+  EXPECT_NE(off.output.find("ground correction off"), std::string::npos) << off.output;
+  const pamor::Motion a = pamor::read_motion_csv(dir.file("on.csv"), 20.0), b = pamor::read_motion_csv(dir.file("off.csv"), 20.0);
+  ASSERT_EQ(a.frames.size(), b.frames.size());
+  const pamor::G1Kinematics<double> fk;
+  double lift = 0.0, below = 0.0;
+  for (std::size_t i = 0; i < a.frames.size(); ++i) {
+    EXPECT_GE(pamor::lowest_sole_point(a.frames[i], fk), -1e-5) << i;
+    below = std::min(below, pamor::lowest_sole_point(b.frames[i], fk));
+    EXPECT_EQ(a.frames[i].q, b.frames[i].q) << i;
+    lift = std::max(lift, a.frames[i].root_pos.z() - b.frames[i].root_pos.z());
+  }
+  EXPECT_LT(below, -1e-3) << "the uncorrected rollout never sank a sole: nothing was tested";
+  EXPECT_NEAR(most, lift, 1e-4);  // printed with 4 decimals
+  EXPECT_NEAR(lift, -below, 1e-5);
+
+  // A batch applies it the same way, and reports it per job.
+  const std::string jobs = dir.write("j.jsonl", "{\"prompt\": \"walk\", \"seconds\": 4, \"seed\": 5, \"valence\": -0.3, \"out\": \"" +
+                                                  dir.file("batch.csv") + "\"}\n");
+  ASSERT_EQ(run("--model " + kModel + " --batch " + jobs + " --results " + dir.file("r.jsonl")).status, 0);
+  EXPECT_EQ(slurp(dir.file("batch.csv")), slurp(dir.file("on.csv")));
+  EXPECT_NEAR(pamor::json::parse(slurp(dir.file("r.jsonl"))).at("ground_lift").as_number(), lift, 1e-6);
+  ASSERT_EQ(run("--model " + kModel + " --no-ground-correction --batch " + jobs + " --results " + dir.file("r.jsonl")).status, 0);
+  EXPECT_EQ(slurp(dir.file("batch.csv")), slurp(dir.file("off.csv")));
 }
 
 TEST(GenerateCli, GuidanceWeightsSelectThePriors) {

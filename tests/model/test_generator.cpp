@@ -96,6 +96,7 @@ void no_allocation_per_primitive(std::size_t threads) {
   gen->set_prompt("wave right hand");
   gen->set_seed(3);
   gen->reset(RobotPose<float>{});
+  ASSERT_TRUE(gen->ground_correction());  // on by default: its FK runs inside the scope too
   gen->next();  // warm-up outside the scope
   long allocations = 0;
   {
@@ -116,6 +117,54 @@ void no_allocation_per_primitive(std::size_t threads) {
 TEST(Generator, NoAllocationPerPrimitive) { no_allocation_per_primitive(1); }
 // The counter is global, so an allocation on the pool's worker would count as well.
 TEST(Generator, NoAllocationPerPrimitiveTwoThreads) { no_allocation_per_primitive(2); }
+
+// Ground correction lifts only the emitted poses: the features (so the history fed back, so every
+// later primitive) are those of a rollout without it, and no emitted sole is below the floor.
+TEST(Generator, GroundCorrectionLiftsOnlyTheEmittedPoses) {
+  auto on = open<model::TinyPreset>(model_dir("tiny"));
+  typename Generator<model::TinyPreset>::Options o;
+  o.tokenizer_merges = kMerges;
+  o.ground_correction = false;
+  auto off = Generator<model::TinyPreset>::load(model_dir("tiny"), o);
+  ASSERT_TRUE(on->ground_correction());
+  ASSERT_FALSE(off->ground_correction());
+  for (auto* g : {on.get(), off.get()}) {
+    g->set_prompt("walk");
+    g->set_seed(4);
+    g->reset(RobotPose<float>{Vec3<float>(0.0f, 0.0f, 0.793f), Quat<float>::Identity(), {}});
+  }
+  const G1Kinematics<float> fk;
+  float most = 0.0f;
+  std::size_t lifted = 0;
+  for (int k = 0; k < 30; ++k) {
+    const Primitive& a = on->next();
+    const Primitive& b = off->next();
+    EXPECT_EQ(b.ground_lift, 0.0f);
+    float lift = 0.0f;
+    for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
+      ASSERT_EQ(std::memcmp(a.features[r].data(), b.features[r].data(), sizeof(float) * model::kFeatures), 0) << k << " " << r;
+      const RobotPose<float>& pa = a.frames[r];
+      const RobotPose<float>& pb = b.frames[r];
+      EXPECT_EQ(pa.q, pb.q);
+      EXPECT_EQ(pa.root_rot.coeffs(), pb.root_rot.coeffs());
+      EXPECT_EQ(pa.root_pos.head<2>(), pb.root_pos.head<2>());
+      const float dz = pa.root_pos.z() - pb.root_pos.z();
+      EXPECT_GE(dz, 0.0f);
+      const float low = lowest_sole_point(pa, fk);
+      EXPECT_GE(low, -1e-5f) << k << " " << r;
+      if (dz > 0.0f) {
+        EXPECT_LT(low, 1e-5f) << k << " " << r;  // lifted just onto the floor, no higher
+      }
+      lifted += dz > 0.0f;
+      lift = std::max(lift, dz);
+    }
+    EXPECT_NEAR(a.ground_lift, lift, 1e-6) << k;
+    most = std::max(most, a.ground_lift);
+  }
+  EXPECT_GT(lifted, 0u) << "the rollout never put a sole below the floor: the test checks nothing";
+  std::printf("ground correction: %zu of %zu frames lifted, by up to %.4f m\n", lifted, std::size_t(30 * model::kFutureFrames),
+              double(most));
+}
 
 // Two threads split the big Linears' output rows; every number must come out exactly as on one.
 template <class Preset> void threads_bit_identical(const char* preset) {

@@ -126,6 +126,7 @@ struct Rollout {
   std::vector<MeasuredPrimitive> primitives;
   std::vector<double> ms;           ///< per primitive, next() alone
   std::size_t clamped = 0;
+  double ground_lift = 0.0;         ///< the largest lift of a frame onto the floor (m)
   std::size_t edits_applied = 0;
 };
 
@@ -181,6 +182,7 @@ Rollout rollout(Generator<Preset>& gen, const RolloutSpec& spec, const G1Kinemat
     const Primitive& p = gen.next();
     r.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count());
     r.clamped += p.clamped_joints;
+    r.ground_lift = std::max(r.ground_lift, double(p.ground_lift));
     window.resize(affect::kHistoryFrames);
     for (const auto& f : p.frames) window.push_back(to_double(f));
     const std::vector<affect::Cues> cues = affect::compute_cues(window, kFeatureFps, fk, "generated primitive");
@@ -216,7 +218,7 @@ inline std::string result_line(std::size_t i, const GenerateJob& job, const diff
   std::string s = "{\"job\":" + std::to_string(i) + ",\"prompt\":" + json::quote(job.prompt) + ",\"valence\":" + json::number(job.valence) +
                   ",\"arousal\":" + json::number(job.arousal) + ",\"seed\":" + std::to_string(job.seed) + ",\"guidance\":[" +
                   float_text(g.text) + "," + float_text(g.valence) + "," + float_text(g.arousal) + "],\"clamped\":" +
-                  std::to_string(r.clamped) + ",\"ms\":[" + rounded(ms[0]) + "," + rounded(ms[1]) + "," + rounded(ms[2]) +
+                  std::to_string(r.clamped) + ",\"ground_lift\":" + json::number(double(r.ground_lift)) + ",\"ms\":[" + rounded(ms[0]) + "," + rounded(ms[1]) + "," + rounded(ms[2]) +
                   "],\"primitives\":[";
   for (std::size_t k = 0; k < r.primitives.size(); ++k)
     s += (k ? ",{\"v\":" : "{\"v\":") + json::number(r.primitives[k].v) + ",\"a\":" + json::number(r.primitives[k].a) + "}";
@@ -231,6 +233,7 @@ template <class Preset> int run_generate_batch(const Args& args) {
   typename Generator<Preset>::Options opt;
   opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
+  opt.ground_correction = !args.flag("--no-ground-correction");
   const double fps_out = args.has("--fps") ? args.number("--fps", true) : kFeatureFps;
   auto gen = Generator<Preset>::load(args.str("--model"), opt);
   const diffusion::Guidance model_guidance = gen->guidance();
@@ -269,6 +272,7 @@ template <class Preset> int run_generate(const Args& args) {
   typename Generator<Preset>::Options opt;
   opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
+  opt.ground_correction = !args.flag("--no-ground-correction");
   std::vector<double> guidance;
   if (args.has("--guidance")) {
     guidance = args.numbers("--guidance", ',', 3);
@@ -300,9 +304,11 @@ template <class Preset> int run_generate(const Args& args) {
     std::fprintf(stderr, "pamor generate: %zu script edit(s) after the end (%.1f s) not applied\n", spec.edits.size() - r.edits_applied,
                  double(spec.primitives) * kPrimitiveSeconds);
   const std::array<double, 3> ms = min_median_max(r.ms);
-  std::printf("%zu primitives (%.1f s of motion), %zu joint values clamped to their limits; ms per primitive "
+  char lift[64] = "ground correction off";
+  if (opt.ground_correction) std::snprintf(lift, sizeof lift, "frames lifted onto the floor by up to %.4f m", r.ground_lift);
+  std::printf("%zu primitives (%.1f s of motion), %zu joint values clamped to their limits, %s; ms per primitive "
               "min %.1f / median %.1f / max %.1f (%zu thread%s)\n",
-              spec.primitives, double(spec.primitives) * kPrimitiveSeconds, r.clamped, ms[0], ms[1], ms[2], opt.threads,
+              spec.primitives, double(spec.primitives) * kPrimitiveSeconds, r.clamped, lift, ms[0], ms[1], ms[2], opt.threads,
               opt.threads == 1 ? "" : "s");
   write_motion_csv(args.str("--out"), fps_out == kFeatureFps ? r.motion : resample(r.motion, fps_out));
   return 0;

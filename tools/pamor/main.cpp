@@ -51,8 +51,8 @@ const Command kCommands[] = {
      "  --ground             shift the clip vertically so its feet stand on z = 0: the 5th percentile over\n"
      "                       frames of the lower ankle keypoint is put at 0.036 m, its height standing flat\n"},
     {"generate", pamor::cli::cmd_generate,
-     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A] | "
-     "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N]",
+     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A] [--no-ground-correction] | "
+     "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N] [--no-ground-correction]",
      "roll a model out: whole-body G1 motion for an action and an affect, with edits while it moves",
      "  --model DIR          a model folder (weights/pamor-small); every file is checked against its manifest\n"
      "  --prompt TEXT        the action in words, e.g. \"wave right hand\"\n"
@@ -67,6 +67,8 @@ const Command kCommands[] = {
      "                       (default: the model's, 5,2,2); a prior with weight 0 is not evaluated\n"
      "  --threads N          threads for the networks (default 1)\n"
      "  --tokenizer FILE     CLIP merges (default: the model folder's clip_bpe_merges.txt)\n"
+     "  --no-ground-correction  write the poses as decoded: by default each frame whose lowest sole point is\n"
+     "                       below z = 0 is raised until it is not (the model's own history is unchanged)\n"
      "  Prints, per primitive, the commanded valence/arousal and those the labeller measures on the motion\n"
      "  generated (with the model's own statistics), then the time per primitive.\n"
      "  --batch JOBS.jsonl   many rollouts on one loaded model: one JSON object per line, {\"prompt\": TEXT,\n"
@@ -75,7 +77,7 @@ const Command kCommands[] = {
      "                       whole file is checked first. Each job starts from the standing pose with its seed:\n"
      "                       the same motion and measures as the single run with those arguments\n"
      "  --results OUT.jsonl  one line per job, in order: {\"job\", \"prompt\", \"valence\", \"arousal\", \"seed\",\n"
-     "                       \"guidance\", \"clamped\", \"ms\": [min, median, max], \"primitives\": [{\"v\", \"a\"}]}\n"
+     "                       \"guidance\", \"clamped\", \"ground_lift\", \"ms\": [min, median, max], \"primitives\": [{\"v\", \"a\"}]}\n"
      "                       (measured as printed above, unrounded); written once all jobs ran\n"},
     {"info", pamor::cli::cmd_info, "pamor info --model DIR [--va-stats] [--selftest]",
      "what a model folder holds (checked against its manifest), its V-A statistics, its self-test",

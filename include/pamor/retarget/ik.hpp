@@ -17,6 +17,7 @@
 #include <utility>
 
 #include "pamor/kinematics/forward_kinematics.hpp"
+#include "pamor/kinematics/ground_contact.hpp"
 #include "pamor/retarget/human_targets.hpp"
 
 namespace pamor::retarget {
@@ -63,20 +64,10 @@ inline double segment_distance(const Vec3<double>& p, const Vec3<double>& a, con
   return (p - (a + t * ab)).norm();
 }
 
-/// The sole of each *_ankle_roll_link: the URDF's four collision spheres (centres, radius).
-inline constexpr double kSoleRadius = 0.005;
-inline const std::array<Vec3<double>, 4>& sole_points() {
-  static const std::array<Vec3<double>, 4> kCorners{Vec3<double>(-0.05, 0.025, -0.03), Vec3<double>(-0.05, -0.025, -0.03),
-                                                    Vec3<double>(0.12, 0.03, -0.03), Vec3<double>(0.12, -0.03, -0.03)};
-  return kCorners;
-}
-
-/// Lowest point of the sole of a foot link (world z).
-inline double sole_height(const RigidTransform<double>& foot) {
-  double z = 1e300;
-  for (const Vec3<double>& c : sole_points()) z = std::min(z, foot.apply(c).z());
-  return z - kSoleRadius;
-}
+// The sole of each *_ankle_roll_link (the URDF's four collision spheres): kinematics/ground_contact.hpp.
+using pamor::kSoleRadius;
+using pamor::sole_height;
+using pamor::sole_points;
 
 class G1Ik {
  public:
