@@ -23,6 +23,8 @@ MIN_SEGMENT = store.WINDOW          # one whole window
 G1_SEGMENT_MAX = 160                # g1-moves clips are cut into pieces of at most 8 s ...
 G1_SEGMENT_MIN = 40                 # ... and a remainder under 2 s is dropped
 TRANSITION = 10                     # 0.5 s between chained segments
+TEMPO_RANGE = (0.6, 1.5)            # time-warp augmentation: playback speed factors drawn from here ...
+TEMPO_GAP = 0.1                     # ... at least this far from 1 (a copy at 1.0 adds nothing)
 
 
 def log(msg: str) -> None:
@@ -143,6 +145,38 @@ def check(pamor: Pamor, items: List[dict], work: str, name: str, drops: Dict[str
     return kept
 
 
+def time_warp(pamor: Pamor, segs: List[dict], copies: int, seed: int, work: str, threads: int) -> List[dict]:
+    """Tempo-warped copies of training segments: each segment played `copies` times at speed factors
+    drawn uniformly from TEMPO_RANGE (seeded per segment id, so a rebuild draws the same ones), and
+    resampled back to 20 Hz by `pamor resample` (a 20 Hz clip declared as 20 * tempo Hz). The poses
+    are the original's, so the plausibility check still holds; speed and acceleration, and with them
+    the labeller's arousal, change by construction, and the labels are recomputed like any other
+    sequence's. Held-out segments are never warped (they stay real motion)."""
+    out_dir = os.path.join(work, "tempo")
+    os.makedirs(out_dir, exist_ok=True)
+    jobs = []
+    for s in segs:
+        rng = split._rng(seed, "tempo:" + s["id"])
+        drawn = []
+        while len(drawn) < copies:
+            t = round(float(rng.uniform(*TEMPO_RANGE)), 3)
+            # Distinct copies (two equal draws would also be two writers of one file).
+            if abs(t - 1.0) >= TEMPO_GAP and all(abs(t - d) >= 0.05 for d in drawn):
+                drawn.append(t)
+        jobs += [(s, t) for t in drawn]
+
+    def one(job):
+        s, t = job
+        wid = f"{s['id']}@x{t:.3f}"
+        path = os.path.join(out_dir, wid + ".csv")
+        if not os.path.exists(path):
+            pamor.resample(s["path"], FPS * t, FPS, path, ground=False)
+        frames = len(mo.read_csv(path))
+        return {"id": wid, "clip": s["clip"], "path": path, "frames": frames, "split": s["split"], "tempo": t, "of": s["id"]}
+    warped = parallel(one, jobs, threads, "time-warping training segments")
+    return [w for w in warped if w["frames"] >= MIN_SEGMENT]
+
+
 def make_chains(segs: List[dict], n: int, num_classes: int, seed: int, work: str, tag: str) -> List[dict]:
     """n chains of three segments; each segment's class is drawn uniformly over the classes present,
     then a segment uniformly within the class."""
@@ -184,6 +218,9 @@ def main(argv=None) -> int:
     ap.add_argument("--skip-mujoco-check", action="store_true",
                     help="for builds without the MuJoCo plugin: nothing is replayed, the manifest says so")
     ap.add_argument("--figure", help="also write the per-style affect picture (PNG) here")
+    ap.add_argument("--tempo-copies", type=int, default=2,
+                    help="time-warped copies of every training segment (0: none; see time_warp)")
+    ap.add_argument("--coverage-figure", help="also write the per-action valence-arousal coverage picture (PNG) here")
     a = ap.parse_args(argv)
     t_start = time.time()
     pamor = Pamor(os.path.abspath(a.pamor))
@@ -249,7 +286,11 @@ def main(argv=None) -> int:
     chains = check(pamor, chains, work, "chains", drops, a.skip_mujoco_check, a.threads)
     log(f"{len(chains)} chains kept")
 
-    seqs = segs + chains
+    warped = time_warp(pamor, [s for s in segs if s["split"] == "train"], a.tempo_copies, a.seed, work, a.threads) \
+        if a.tempo_copies > 0 else []
+    log(f"{len(warped)} time-warped copies of training segments")
+
+    seqs = segs + chains + warped
     label_dir = os.path.join(work, "labels")
     os.makedirs(label_dir, exist_ok=True)
     labels = parallel(lambda s: pamor.label(s["path"], FPS, stats_path, os.path.join(label_dir, s["id"] + ".csv")),
@@ -273,6 +314,8 @@ def main(argv=None) -> int:
             c = s["clip"]
             rec.update({"action": c.action, "action_name": actions.names[c.action], "text": actions.prompts[c.action][0],
                         "style": c.style, "source": c.source, "clip": c.id, "take": c.take, "licence": [c.licence]})
+            if "tempo" in s:
+                rec.update({"tempo": s["tempo"], "warped_from": s["of"]})
         records.append(rec)
         motions.append(m)
         vas.append(va)
@@ -300,12 +343,15 @@ def main(argv=None) -> int:
         "mujoco_checked": not a.skip_mujoco_check,
         "segments": {"g1_moves_max_frames": G1_SEGMENT_MAX, "g1_moves_min_frames": G1_SEGMENT_MIN, "min_frames": MIN_SEGMENT},
         "chains": {"segments_per_chain": 3, "transition_frames": TRANSITION, "per_segment": a.chains},
+        "time_warp": {"copies_per_training_segment": a.tempo_copies, "tempo_range": list(TEMPO_RANGE), "min_distance_from_1": TEMPO_GAP},
         "built": {"seconds": round(time.time() - t_start, 1), "retarget_seconds": round(retarget_wall, 1), "threads": a.threads,
                   "date": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()), "limit": a.limit},
     }
     store.write(a.out, manifest, records, motion, va_all, windows, window_va, va_stats, report)
     if a.figure:
         report_mod.style_figure(report, a.figure)
+    if a.coverage_figure:
+        report_mod.coverage_figure(records, windows, window_va, actions.names, a.coverage_figure)
     log(f"wrote {a.out}: {counts['sequences']} sequences, {counts['frames']} frames, {counts['windows']} windows "
         f"in {time.time() - t_start:.0f} s")
     return 0

@@ -1,6 +1,7 @@
 """The corpus report: counts, what was dropped and why, retargeting quality, and the per-style
 affect table (mean and spread of measured valence and arousal for every Bandai style)."""
 import math
+import os
 from collections import Counter, defaultdict
 from typing import Dict, List
 
@@ -35,7 +36,7 @@ def style_table(records: List[dict], windows: np.ndarray, window_va: np.ndarray,
     clip_key = {}
     for (seq, start), lab in zip(windows, window_va):
         r = records[seq]
-        if r["kind"] != "segment" or not r["source"].startswith("bandai") or start % 8:
+        if r["kind"] != "segment" or not r["source"].startswith("bandai") or start % 8 or "tempo" in r:
             continue
         per[(r["source"], r["style"])].append(lab)
         clip_labels[r["clip"]].append(lab)
@@ -61,17 +62,88 @@ def style_table(records: List[dict], windows: np.ndarray, window_va: np.ndarray,
     return rows
 
 
+COVERAGE_BINS = 5   # the valence-arousal plane cut into 5 x 5 cells for the coverage figures
+
+
+def coverage_table(records: List[dict], windows: np.ndarray, window_va: np.ndarray, names: List[str]) -> List[dict]:
+    """Per action, over the training split's windows: the 5-95 % range of each axis and the share of
+    the 5 x 5 valence-arousal cells holding at least 1 % of the action's windows, for the real
+    segments alone ("before") and with the time-warped copies ("after")."""
+    rows = []
+    acts = np.array([records[s].get("action", -1) if records[s]["kind"] == "segment" else -1 for s in windows[:, 0]])
+    train = np.array([records[s]["split"] == "train" for s in windows[:, 0]])
+    warped = np.array(["tempo" in records[s] for s in windows[:, 0]])
+    edges = np.linspace(-1, 1, COVERAGE_BINS + 1)
+    for a, name in enumerate(names):
+        row = {"action": name}
+        for tag, sel in (("before", (acts == a) & train & ~warped), ("after", (acts == a) & train)):
+            lab = window_va[sel]
+            if len(lab) == 0:
+                row[tag] = None
+                continue
+            h, _, _ = np.histogram2d(lab[:, 0], lab[:, 1], bins=[edges, edges])
+            row[tag] = {"windows": int(len(lab)),
+                        "v_p5_p95": [float(np.percentile(lab[:, 0], 5)), float(np.percentile(lab[:, 0], 95))],
+                        "a_p5_p95": [float(np.percentile(lab[:, 1], 5)), float(np.percentile(lab[:, 1], 95))],
+                        "cells": float((h >= 0.01 * len(lab)).sum() / h.size)}
+        rows.append(row)
+    return rows
+
+
+def coverage_figure(records: List[dict], windows: np.ndarray, window_va: np.ndarray, names: List[str], path: str) -> None:
+    """One panel per action: the training windows' labels (every 8th window) of the real segments
+    and of the time-warped copies, on the valence-arousal plane."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    acts = np.array([records[s].get("action", -1) if records[s]["kind"] == "segment" else -1 for s in windows[:, 0]])
+    train = np.array([records[s]["split"] == "train" for s in windows[:, 0]])
+    warped = np.array(["tempo" in records[s] for s in windows[:, 0]])
+    stride = windows[:, 1] % 8 == 0
+    cols = 6
+    rows = (len(names) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(2.3 * cols, 2.3 * rows), squeeze=False, sharex=True, sharey=True)
+    for a, name in enumerate(names):
+        ax = axes[a // cols][a % cols]
+        for sel, colour, label in (((acts == a) & train & warped & stride, "tab:orange", "time-warped"),
+                                   ((acts == a) & train & ~warped & stride, "tab:blue", "real")):
+            lab = window_va[sel]
+            ax.scatter(lab[:, 0], lab[:, 1], s=1.5, alpha=0.35, color=colour, label=label, rasterized=True)
+        ax.set_title(name, fontsize=8)
+        ax.set_xlim(-1.05, 1.05)
+        ax.set_ylim(-1.05, 1.05)
+        ax.axhline(0, color="0.8", lw=0.5)
+        ax.axvline(0, color="0.8", lw=0.5)
+        ax.tick_params(labelsize=6)
+    for k in range(len(names), rows * cols):
+        axes[k // cols][k % cols].axis("off")
+    for ax in axes[-1]:
+        ax.set_xlabel("valence", fontsize=7)
+    for r in axes:
+        r[0].set_ylabel("arousal", fontsize=7)
+    handles, labels = axes[0][0].get_legend_handles_labels()
+    fig.legend(handles, labels, loc="lower right", fontsize=8, markerscale=6)
+    fig.suptitle("Training windows per action: real segments and their time-warped copies", fontsize=10)
+    fig.tight_layout()
+    tmp = path + ".partial.png"
+    fig.savefig(tmp, dpi=90)
+    plt.close(fig)
+    os.replace(tmp, path)
+
+
 def build_report(records, va_all, window_va, windows, actions, drops, retarget_reports, clips) -> dict:
-    seg = [r for r in records if r["kind"] == "segment"]
+    seg = [r for r in records if r["kind"] == "segment" and "tempo" not in r]
     chains = [r for r in records if r["kind"] == "chain"]
     counts = {
         "clips_catalogued": len(clips),
         "clips_dropped": len({k for k in drops if not k.startswith("chain_")}),
         "segments": len(seg), "chains": len(chains), "sequences": len(records),
+        "time_warped": sum(1 for r in records if "tempo" in r),
         "frames": int(sum(r["frames"] for r in records)),
         "windows": int(len(windows)),
         "hours_at_20hz": round(sum(r["frames"] for r in records) / 20.0 / 3600.0, 3),
         "by_split": {side: {"segments": sum(1 for r in seg if r["split"] == side),
+                            "time_warped": sum(1 for r in records if r["split"] == side and "tempo" in r),
                             "chains": sum(1 for r in chains if r["split"] == side),
                             "frames": int(sum(r["frames"] for r in records if r["split"] == side))}
                      for side in ("train", "held_out")},
@@ -103,6 +175,7 @@ def build_report(records, va_all, window_va, windows, actions, drops, retarget_r
                      "spearman_a_offset": _spearman([r["expected"][1] for r in with_exp], [r["a_offset"] for r in with_exp])}
     return {"counts": counts, "dropped": {k: dict(v) for k, v in drop_summary.items()},
             "dropped_items": drops, "retarget_quality": quality, "styles": styles,
+            "coverage": coverage_table(records, windows, window_va, actions.names),
             "style_agreement_with_expected": agreement}
 
 
@@ -155,11 +228,12 @@ def style_figure(report: dict, path: str) -> None:
 def markdown(report: dict, manifest: dict) -> str:
     """The report's tables as Markdown (docs/corpus.md is written from this)."""
     c = report["counts"]
-    out = ["| | segments | chains | frames (20 Hz) |", "|---|---|---|---|"]
+    out = ["| | segments | time-warped copies | chains | frames (20 Hz) |", "|---|---|---|---|---|"]
     for side in ("train", "held_out"):
         b = c["by_split"][side]
-        out.append(f"| {side.replace('_', '-')} | {b['segments']} | {b['chains']} | {b['frames']:,} |")
-    out.append(f"| **all** | **{c['segments']}** | **{c['chains']}** | **{c['frames']:,}** ({c['hours_at_20hz']:.2f} h; {c['windows']:,} windows) |")
+        out.append(f"| {side.replace('_', '-')} | {b['segments']} | {b.get('time_warped', 0)} | {b['chains']} | {b['frames']:,} |")
+    out.append(f"| **all** | **{c['segments']}** | **{c.get('time_warped', 0)}** | **{c['chains']}** | **{c['frames']:,}** "
+               f"({c['hours_at_20hz']:.2f} h; {c['windows']:,} windows) |")
     files = manifest.get("files", {})
     out += ["", f"Sizes: {', '.join(f'`{k}` {v / 1e6:.1f} MB' for k, v in files.items() if v > 1e6)}; "
             f"{sum(files.values()) / 1e6:.0f} MB in all. Built in {manifest['built']['seconds']:.0f} s "
@@ -177,6 +251,18 @@ def markdown(report: dict, manifest: dict) -> str:
         out.append(f"| {r['source']} | {r['style']} | {r['clips']} | {r['windows']} | {r['v_mean']:+.2f} ± {r['v_std']:.2f} | "
                    f"{r['a_mean']:+.2f} ± {r['a_std']:.2f} | {r['v_offset']:+.2f} ± {r['v_offset_sem']:.2f} | "
                    f"{r['a_offset']:+.2f} ± {r['a_offset_sem']:.2f} | {exp} |")
+    cov = [r for r in report.get("coverage", []) if r.get("before")]
+    if cov:
+        out += ["", f"Valence-arousal coverage of the training windows per action, real segments alone (before) and with "
+                f"their {c.get('time_warped', 0):,} time-warped copies (after): 5-95 % range per axis and the share of the "
+                f"{COVERAGE_BINS} x {COVERAGE_BINS} cells holding >= 1 % of the action's windows.", "",
+                "| action | windows before / after | valence 5-95 % before / after | arousal 5-95 % before / after | cells before / after |",
+                "|---|---|---|---|---|"]
+        for r in cov:
+            b, a = r["before"], r["after"]
+            out.append(f"| {r['action']} | {b['windows']:,} / {a['windows']:,} | {b['v_p5_p95'][0]:+.2f}..{b['v_p5_p95'][1]:+.2f} / "
+                       f"{a['v_p5_p95'][0]:+.2f}..{a['v_p5_p95'][1]:+.2f} | {b['a_p5_p95'][0]:+.2f}..{b['a_p5_p95'][1]:+.2f} / "
+                       f"{a['a_p5_p95'][0]:+.2f}..{a['a_p5_p95'][1]:+.2f} | {b['cells']:.2f} / {a['cells']:.2f} |")
     ag = report.get("style_agreement_with_expected") or {}
     if ag:
         out += ["", f"Rank agreement (Spearman ρ) of the {ag['styles']} styles with an expected position: offsets within action "
