@@ -26,12 +26,14 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "pamor/diffusion/composer.hpp"
 #include "pamor/kinematics/forward_kinematics.hpp"
 #include "pamor/kinematics/ground_contact.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/model/mvae.hpp"
+#include "pamor/model/prompt_vocabulary.hpp"
 #include "pamor/model/prior.hpp"
 #include "pamor/model/text_encoder.hpp"
 #include "pamor/motion/features.hpp"
@@ -69,6 +71,10 @@ template <class Preset> class Generator {
     std::size_t threads = 1;
     /// Raise each emitted pose so that no sole point is below the floor (z = 0).
     bool ground_correction = true;
+    /// Refuse prompts with words outside the model's vocabulary (check_prompt()): encode_prompt()
+    /// and set_prompt() throw pamor::Error naming them. Off: they are encoded all the same (through
+    /// the shared row), and the caller may warn with check_prompt().
+    bool strict_prompts = false;
   };
 
   /// Loads and checks a model folder; throws pamor::Error with the file at fault.
@@ -82,10 +88,16 @@ template <class Preset> class Generator {
   /// Tokenises and encodes a prompt (cached), then makes it the condition. Not real-time.
   void set_prompt(const std::string& prompt) { set_prompt_embedding(encode_prompt(prompt)); }
 
-  /// The embedding of a prompt, from the cache or computed now. Not real-time.
+  /// The embedding of a prompt, from the cache or computed now. Not real-time. With
+  /// Options::strict_prompts, throws pamor::Error for a prompt check_prompt() finds words in.
   const PromptEmbedding& encode_prompt(const std::string& prompt) {
     auto it = cache_.find(prompt);
     if (it != cache_.end()) return it->second;
+    if (strict_prompts_) {
+      const std::vector<std::string> unknown = check_prompt(prompt);
+      if (!unknown.empty())
+        throw Error("prompt '" + prompt + "': not in the model's vocabulary: " + model::join_words(unknown) + " (strict prompts)");
+    }
     if (cache_.size() >= kCacheSize) cache_.clear();
     const text::TokenizedText ids = tokenizer_.encode(prompt, Text::kContext);
     PromptEmbedding e;
@@ -95,6 +107,13 @@ template <class Preset> class Generator {
   }
 
   void set_prompt_embedding(const PromptEmbedding& e) noexcept { prompt_ = e; }
+
+  /// The words of `prompt` outside the model's vocabulary (model/prompt_vocabulary.hpp): a compact
+  /// text encoder reads them all through one shared row, so they carry no meaning to it. Empty for
+  /// a full CLIP vocabulary. Throws pamor::Error for invalid UTF-8. Not real-time.
+  std::vector<std::string> check_prompt(const std::string& prompt) const {
+    return model::unknown_words(tokenizer_, prompt, [this](std::int32_t id) { return text_encoder_->knows_token(id); });
+  }
 
   /// Valence and arousal are clamped to [-1, 1]; a non-finite value is ignored (returns false).
   bool set_valence(float v) noexcept { return set_unit(valence_, v); }
@@ -217,6 +236,7 @@ template <class Preset> class Generator {
     }
     schedule_ = folder_.schedule();
     ground_correction_ = options.ground_correction;
+    strict_prompts_ = options.strict_prompts;
     composer_ = diffusion::Composer<Motion>(text_prior_.get(), valence_prior_.get(), arousal_prior_.get());
     guidance_ = folder_.default_guidance;
     composer_scratch_ = std::make_unique<typename diffusion::Composer<Motion>::Scratch>();
@@ -256,6 +276,7 @@ template <class Preset> class Generator {
   HeadingState<float> heading_;
   std::uint64_t next_index_ = 0;
   bool ground_correction_ = true;
+  bool strict_prompts_ = false;
   Primitive primitive_;
 };
 

@@ -331,6 +331,73 @@ TEST(GenerateCli, BadInputFailsCleanly) {
   }
 }
 
+// Words outside a compact vocabulary: a warning naming them and the actions the model knows, and
+// the motion all the same; --strict-prompt refuses them and writes nothing. `pamor info` lists the
+// actions. (The tiny compact fixture, given an "actions" key: the manifest is not in its own digests.)
+TEST(GenerateCli, PromptsOutsideTheVocabulary) {
+  TempDir dir;
+  const std::string model = dir.file("compact");
+  ASSERT_EQ(std::system(("cp -r " + std::string(PAMOR_GOLDEN_DIR) + "/tiny-compact " + model).c_str()), 0);
+  std::string manifest = slurp(model + "/manifest.json");
+  manifest = manifest.substr(0, manifest.rfind('}')) +
+             R"(, "actions": [{"name": "wave right hand", "prompts": ["wave right hand", "wave"]}, {"name": "cat", "prompts": ["a photo of a cat"]}]})";
+  std::ofstream(model + "/manifest.json") << manifest;
+  const std::string out = dir.file("o.csv");
+  const std::string base = "--model " + model + " --seconds 0.8 --out " + out;
+
+  Result r = run(base + " --prompt \"wave right hand\"");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  r = run(base + " --prompt \"juggle right hand\" --script " + dir.write("s.json", R"([{"t": 0.4, "prompt": "juggle flaming torches"}])"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: prompt 'juggle right hand': not in the model's vocabulary: juggle ("), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("prompt 'juggle flaming torches': not in the model's vocabulary: juggle, flaming, torches"), std::string::npos)
+      << r.output;
+  EXPECT_NE(r.output.find("the model knows these actions: wave right hand, cat"), std::string::npos) << r.output;
+  EXPECT_TRUE(exists(out));
+  std::remove(out.c_str());
+  r = run(base + " --prompt \"juggle right hand\" --strict-prompt");
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_NE(r.output.find("not in the model's vocabulary: juggle (--strict-prompt"), std::string::npos) << r.output;
+  EXPECT_FALSE(exists(out));
+
+  const std::string jobs = dir.write("j.jsonl", "{\"prompt\": \"a photo of a cat\", \"seconds\": 0.4}\n{\"prompt\": \"a photo of a dog\", \"seconds\": 0.4}\n");
+  r = run("--model " + model + " --batch " + jobs + " --results " + dir.file("r.jsonl"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("prompt 'a photo of a dog': not in the model's vocabulary: dog ("), std::string::npos) << r.output;
+  r = run("--model " + model + " --strict-prompt --batch " + jobs + " --results " + dir.file("r2.jsonl"));
+  EXPECT_EQ(r.status, 1) << r.output;
+  EXPECT_FALSE(exists(dir.file("r2.jsonl")));
+
+  r = run("--model " + model, "info");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("actions    2,"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  wave right hand    wave right hand | wave\n"), std::string::npos) << r.output;
+  r = run("--model " + kModel, "info");
+  EXPECT_NE(r.output.find("actions    (not stated)"), std::string::npos) << r.output;
+}
+
+// The shipped model knows every prompt of every action it lists, and not a juggler's.
+TEST(ShippedModel, VocabularyCoversItsActions) {
+  TempDir dir;
+  const std::string model = PAMOR_SHIPPED_MODEL;
+  Result r = run("--model " + model, "info");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("actions    18,"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  wave right hand    wave right hand | wave with the right hand"), std::string::npos) << r.output;
+  std::string jobs;
+  const pamor::json::Value manifest = pamor::json::parse(slurp(model + "/manifest.json"), "manifest");
+  for (const pamor::json::Value& a : manifest.at("actions").as_array())
+    for (const pamor::json::Value& p : a.at("prompts").as_array()) jobs += "{\"prompt\": " + pamor::json::quote(p.as_string()) + ", \"seconds\": 0.4}\n";
+  r = run("--model " + model + " --strict-prompt --batch " + dir.write("j.jsonl", jobs) + " --results " + dir.file("r.jsonl"));
+  EXPECT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(r.output.find("warning"), std::string::npos) << r.output;
+  r = run("--model " + model + " --prompt \"juggle flaming torches\" --seconds 0.4 --out " + dir.file("j.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: prompt 'juggle flaming torches': not in the model's vocabulary: juggle"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("the model knows these actions: walk, walk backward,"), std::string::npos) << r.output;
+}
+
 TEST(InfoCli, DescribesChecksAndSelfTests) {
   const std::string model = std::string(PAMOR_GOLDEN_DIR) + "/tiny-selftest";
   Result r = run("--model " + model, "info");

@@ -10,6 +10,9 @@
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "pamor/generator.hpp"
 #include "pamor/io/json.hpp"
@@ -244,6 +247,38 @@ TEST(Generator, LiveCommandsAreClampedOrRefused) {
   EXPECT_THROW(gen->set_prompt(std::string("caf\xC3", 4)), Error);  // invalid UTF-8 is a clear error
 }
 
+// A compact vocabulary (as the shipped model has; the fixture keeps the tokens of "a photo of a cat"
+// and "wave right hand"): the words outside it are named, and refused with strict prompts; a full
+// CLIP vocabulary knows every word.
+TEST(Generator, PromptWordsOutsideTheVocabulary) {
+  using Words = std::vector<std::string>;
+  auto full = open<model::TinyPreset>(model_dir("tiny"));
+  EXPECT_EQ(full->check_prompt("juggle flaming torches"), Words{});
+  auto compact = open<model::TinyPreset>(model_dir("tiny-compact"));
+  EXPECT_EQ(compact->check_prompt("wave right hand"), Words{});
+  EXPECT_EQ(compact->check_prompt("  WAVE Right hand "), Words{});  // cleaned and lower-cased as the tokenizer does
+  EXPECT_EQ(compact->check_prompt("juggle flaming torches"), (Words{"juggle", "flaming", "torches"}));
+  EXPECT_EQ(compact->check_prompt("wave the right hand, the cat"), (Words{"the", ","}));  // each word once
+  EXPECT_EQ(compact->check_prompt(""), Words{});
+  EXPECT_THROW(compact->check_prompt(std::string("caf\xC3", 4)), Error);
+  compact->set_prompt("juggle right hand");  // not strict: encoded all the same
+
+  typename Generator<model::TinyPreset>::Options o;
+  o.tokenizer_merges = kMerges;
+  o.strict_prompts = true;
+  auto strict = Generator<model::TinyPreset>::load(model_dir("tiny-compact"), o);
+  strict->set_prompt("wave right hand");
+  try {
+    strict->set_prompt("juggle right hand");
+    ADD_FAILURE() << "a strict generator took an unknown word";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("not in the model's vocabulary: juggle"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(std::memcmp(strict->encode_prompt("wave right hand").values.data(), compact->encode_prompt("wave right hand").values.data(),
+                        sizeof(PromptEmbedding::values)),
+            0);
+}
+
 // Damaged model folders are refused with the file named; nothing is half-loaded.
 class DamagedModel : public ::testing::Test {
  protected:
@@ -270,6 +305,27 @@ class DamagedModel : public ::testing::Test {
   void write(const std::string& name, const std::string& text) { std::ofstream(dir_ + "/" + name, std::ios::binary) << text; }
   std::string dir_;
 };
+
+// The manifest's optional "actions": read when present, a clear error when malformed.
+TEST_F(DamagedModel, ActionsAreOptionalAndChecked) {
+  EXPECT_TRUE(model::ModelFolder::open(dir_).actions.empty());
+  const std::string manifest = read("manifest.json");
+  const std::string base = manifest.substr(0, manifest.rfind('}'));
+  write("manifest.json", base + R"(, "actions": [{"name": "wave", "prompts": ["wave right hand", "wave"], "segments": 3}]})");
+  const model::ModelFolder f = model::ModelFolder::open(dir_);
+  ASSERT_EQ(f.actions.size(), 1u);
+  EXPECT_EQ(f.actions[0].name, "wave");
+  EXPECT_EQ(f.actions[0].prompts, (std::vector<std::string>{"wave right hand", "wave"}));
+  for (const auto& [actions, message] : std::vector<std::pair<std::string, std::string>>{
+           {R"({"name": "wave"})", "\"actions\" must be an array"},
+           {R"([{"prompts": ["wave"]}])", "actions[0]: needs a non-empty \"name\""},
+           {R"([{"name": "wave", "prompts": ["wave"]}, {"name": "bow", "prompts": []}])", "actions[1] (bow): needs \"prompts\""},
+           {R"([{"name": "bow", "prompts": ["bow", 3]}])", "every prompt must be a non-empty string"}}) {
+    write("manifest.json", base + ", \"actions\": " + actions + "}");
+    EXPECT_NE(error().find("manifest.json: "), std::string::npos) << error();
+    EXPECT_NE(error().find(message), std::string::npos) << actions << ": " << error();
+  }
+}
 
 TEST_F(DamagedModel, FlippedByteFailsTheDigest) {
   std::string bytes = read("prior_text.safetensors");

@@ -12,7 +12,7 @@ int cmd_generate(int argc, char** argv) {
   const Args args(argc, argv,
                   {"--model", "--prompt", "--valence", "--arousal", "--seconds", "--seed", "--out", "--fps", "--script",
                    "--threads", "--tokenizer", "--guidance", "--batch", "--results"},
-                  {"--no-ground-correction"});
+                  {"--no-ground-correction", "--strict-prompt"});
   // Usage errors before the model is read.
   if (args.has("--batch")) {
     // A batch takes every rollout's conditions from its jobs file.

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -101,6 +102,28 @@ inline RobotPose<float> standing_pose() {
   RobotPose<float> p;
   p.root_pos = Vec3<float>(0.0f, 0.0f, 0.793f);
   return p;
+}
+
+/// Prompts with words outside the model's vocabulary (Generator::check_prompt) are warned about
+/// on stderr, with the actions the model knows, and the rollout goes on; `strict` makes them an
+/// error. Each prompt is checked once.
+template <class Preset> void check_prompts(const Generator<Preset>& gen, const std::vector<std::string>& prompts, bool strict) {
+  std::set<std::string> seen;
+  bool warned = false;
+  for (const std::string& prompt : prompts) {
+    if (!seen.insert(prompt).second) continue;
+    const std::vector<std::string> unknown = gen.check_prompt(prompt);
+    if (unknown.empty()) continue;
+    const std::string what = "prompt '" + prompt + "': not in the model's vocabulary: " + model::join_words(unknown);
+    if (strict) throw Error(what + " (--strict-prompt; 'pamor info --model DIR' lists the actions and prompts it was trained on)");
+    std::fprintf(stderr, "pamor generate: warning: %s (the model reads such words all alike; generating anyway)\n", what.c_str());
+    warned = true;
+  }
+  if (!warned || gen.model_folder().actions.empty()) return;
+  std::string names;
+  for (const model::ModelAction& a : gen.model_folder().actions) names += (names.empty() ? "" : ", ") + a.name;
+  std::fprintf(stderr, "pamor generate: the model knows these actions: %s ('pamor info --model DIR' lists their prompts)\n",
+               names.c_str());
 }
 
 /// What one rollout is asked for: the conditions at its start, how long, the edits during it.
@@ -234,10 +257,14 @@ template <class Preset> int run_generate_batch(const Args& args) {
   opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
   opt.ground_correction = !args.flag("--no-ground-correction");
+  opt.strict_prompts = args.flag("--strict-prompt");
   const double fps_out = args.has("--fps") ? args.number("--fps", true) : kFeatureFps;
   auto gen = Generator<Preset>::load(args.str("--model"), opt);
   const diffusion::Guidance model_guidance = gen->guidance();
-  for (const GenerateJob& job : jobs) gen->encode_prompt(job.prompt);  // a prompt it cannot take fails before any rollout
+  std::vector<std::string> prompts;
+  for (const GenerateJob& job : jobs) prompts.push_back(job.prompt);
+  check_prompts(*gen, prompts, opt.strict_prompts);
+  for (const std::string& prompt : prompts) gen->encode_prompt(prompt);  // a prompt it cannot take fails before any rollout
   AtomicFileWriter results(args.str("--results"));                  // and so does a results path it cannot write
 
   const G1Kinematics<double> fk;
@@ -273,6 +300,7 @@ template <class Preset> int run_generate(const Args& args) {
   opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
   opt.ground_correction = !args.flag("--no-ground-correction");
+  opt.strict_prompts = args.flag("--strict-prompt");
   std::vector<double> guidance;
   if (args.has("--guidance")) {
     guidance = args.numbers("--guidance", ',', 3);
@@ -292,6 +320,10 @@ template <class Preset> int run_generate(const Args& args) {
   spec.prompt = args.str("--prompt");
   spec.valence = unit_value(args, "--valence", 0.0), spec.arousal = unit_value(args, "--arousal", 0.0);
   spec.seed = std::uint64_t(args.integer("--seed", 1, 0, (1LL << 53)));
+  std::vector<std::string> prompts{spec.prompt};
+  for (const Edit& e : spec.edits)
+    if (!e.prompt.empty()) prompts.push_back(e.prompt);
+  check_prompts(*gen, prompts, opt.strict_prompts);
 
   const G1Kinematics<double> fk;
   std::printf("guidance: text %.3g, valence %.3g, arousal %.3g\n", double(gen->guidance().text), double(gen->guidance().valence),

@@ -61,8 +61,16 @@ template <class Preset> int run_info(const Args& args) {
   std::printf("model      %s\npreset     %s\nsource     %s\nlicence    %s\n", dir.c_str(), m.preset.c_str(), m.source.c_str(),
               text_of("licence").c_str());
   if (manifest.find("attribution")) std::printf("attribution %s\n", text_of("attribution").c_str());
-  std::printf("guidance   text %.3g, valence %.3g, arousal %.3g (defaults; settable at run time)\nfiles\n", m.default_guidance.text,
+  std::printf("guidance   text %.3g, valence %.3g, arousal %.3g (defaults; settable at run time)\n", m.default_guidance.text,
               m.default_guidance.valence, m.default_guidance.arousal);
+  if (m.actions.empty()) std::printf("actions    (not stated)\n");
+  else std::printf("actions    %zu, with the prompts trained on (the first is the canonical one)\n", m.actions.size());
+  for (const model::ModelAction& a : m.actions) {
+    std::string prompts;
+    for (const std::string& p : a.prompts) prompts += (prompts.empty() ? "" : " | ") + p;
+    std::printf("  %-18s %s\n", a.name.c_str(), prompts.c_str());
+  }
+  std::printf("files\n");
   const json::Value& comps = manifest.at("components");
   describe("mvae", m.mvae, dir + "/" + comps.at("mvae").as_string());
   describe("text encoder", m.text_encoder, dir + "/" + comps.at("text_encoder").as_string());

@@ -51,8 +51,8 @@ const Command kCommands[] = {
      "  --ground             shift the clip vertically so its feet stand on z = 0: the 5th percentile over\n"
      "                       frames of the lower ankle keypoint is put at 0.036 m, its height standing flat\n"},
     {"generate", pamor::cli::cmd_generate,
-     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A] [--no-ground-correction] | "
-     "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N] [--no-ground-correction]",
+     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A] [--no-ground-correction] [--strict-prompt] | "
+     "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N] [--no-ground-correction] [--strict-prompt]",
      "roll a model out: whole-body G1 motion for an action and an affect, with edits while it moves",
      "  --model DIR          a model folder (weights/pamor-small); every file is checked against its manifest\n"
      "  --prompt TEXT        the action in words, e.g. \"wave right hand\"\n"
@@ -69,6 +69,8 @@ const Command kCommands[] = {
      "  --tokenizer FILE     CLIP merges (default: the model folder's clip_bpe_merges.txt)\n"
      "  --no-ground-correction  write the poses as decoded: by default each frame whose lowest sole point is\n"
      "                       below z = 0 is raised until it is not (the model's own history is unchanged)\n"
+     "  --strict-prompt      refuse (exit 1) a prompt with words outside the model's vocabulary; by default\n"
+     "                       they are named on stderr, with the actions the model knows, and it generates anyway\n"
      "  Prints, per primitive, the commanded valence/arousal and those the labeller measures on the motion\n"
      "  generated (with the model's own statistics), then the time per primitive.\n"
      "  --batch JOBS.jsonl   many rollouts on one loaded model: one JSON object per line, {\"prompt\": TEXT,\n"
@@ -80,7 +82,7 @@ const Command kCommands[] = {
      "                       \"guidance\", \"clamped\", \"ground_lift\", \"ms\": [min, median, max], \"primitives\": [{\"v\", \"a\"}]}\n"
      "                       (measured as printed above, unrounded); written once all jobs ran\n"},
     {"info", pamor::cli::cmd_info, "pamor info --model DIR [--va-stats] [--selftest]",
-     "what a model folder holds (checked against its manifest), its V-A statistics, its self-test",
+     "what a model folder holds (checked against its manifest), the actions it knows, its V-A statistics, its self-test",
      "  --model DIR   a model folder; every file is re-hashed against the manifest first\n"
      "  --va-stats    print only the labeller statistics the model was trained with, as 'pamor stats' writes them\n"
      "  --selftest    re-run the stored self-test vectors (prompt embeddings and a 3-primitive rollout with\n"
@@ -101,10 +103,10 @@ const Command kCommands[] = {
      "  --self-tol M          fail if two robot links interpenetrate deeper than M m (default 0.01)\n"
      "  --limit-tol RAD       fail if a joint is more than RAD beyond its URDF limit (default 0.02)\n"},
     {"render", pamor::cli::cmd_render,
-     "pamor render --in M.csv --fps F --out sheet.png [--frames N] [--cols C] [--size WxH] [--camera AZ,EL,DIST] "
-     "[--overlay K.csv] [--overlay-offset DX,DY,DZ] [--title TEXT]",
-     "offscreen contact sheet of a clip (MuJoCo plugin; EGL or OSMesa, no display needed)",
-     "  --in M.csv --fps F          the clip\n"
+     "pamor render --in M.csv[,M2.csv...] --fps F --out sheet.png [--frames N] [--cols C] [--size WxH] [--camera AZ,EL,DIST] "
+     "[--overlay K.csv] [--overlay-offset DX,DY,DZ] [--title TEXT[|TEXT2...]]",
+     "offscreen contact sheet of a clip, or of several clips one row each (MuJoCo plugin; EGL or OSMesa, no display needed)",
+     "  --in M.csv --fps F          the clip; several comma-separated clips are one row of N tiles each\n"
      "  --out sheet.png             the PNG (written atomically)\n"
      "  --frames N                  tiles, evenly spaced from the first to the last frame (default 8)\n"
      "  --cols C                    tiles per row (default min(N, 4))\n"
@@ -115,7 +117,8 @@ const Command kCommands[] = {
      "                              frame), drawn as a stick figure\n"
      "  --overlay-offset DX,DY,DZ   added to the stick figure (default 0,1,0: 1 m to the robot's left; 0,0,0\n"
      "                              draws it on the robot)\n"
-     "  --title TEXT                a line of text at the bottom of the first tile (clipped to its width)\n"
+     "  --title TEXT                a line of text at the bottom of the first tile (clipped to its width);\n"
+     "                              with several clips, TEXT1|TEXT2|... titles each row's first tile\n"
      "  --model scene.xml           the G1 MuJoCo scene (default: the shipped assets/g1/mjcf/scene.xml)\n"},
     {"bench", pamor::cli::cmd_bench,
      "pamor bench [--preset small|paper] [--threads N] [--precision fp32|bf16|int8] [--primitives K] [--json] [--baselines]",

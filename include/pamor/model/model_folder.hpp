@@ -8,6 +8,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "pamor/affect/va_stats.hpp"
 #include "pamor/diffusion/composer.hpp"
@@ -19,6 +20,12 @@
 
 namespace pamor::model {
 
+/// An action class the model was trained on, with the prompts it saw for it (the first canonical).
+struct ModelAction {
+  std::string name;
+  std::vector<std::string> prompts;
+};
+
 struct ModelFolder {
   std::string dir;
   std::string preset;                       ///< manifest "preset"
@@ -28,6 +35,7 @@ struct ModelFolder {
   io::SafeTensors mvae, text_encoder, prior_text;
   std::optional<io::SafeTensors> prior_valence, prior_arousal;
   affect::VaStats va_stats;                 ///< the labeller statistics the model was trained with
+  std::vector<ModelAction> actions;         ///< manifest "actions" (optional; empty when absent)
 
   /// Opens `dir`; `verify_digests` re-hashes every file against the manifest (a corrupted or
   /// swapped file then fails here rather than producing motion).
@@ -101,6 +109,7 @@ struct ModelFolder {
     if (priors.find("valence")) f.prior_valence = load(priors.at("valence"), "components.priors.valence");
     if (priors.find("arousal")) f.prior_arousal = load(priors.at("arousal"), "components.priors.arousal");
     f.va_stats = va_stats_of(f.mvae);
+    if (const json::Value* a = m.find("actions")) f.actions = actions_of(*a, manifest_path);
     return f;
   }
 
@@ -129,6 +138,28 @@ struct ModelFolder {
     if (!v || !v->is_number() || !(v->as_number() >= lo && v->as_number() <= hi))
       throw Error(where + ": " + key + " must be a number in [" + json::number(lo) + ", " + json::number(hi) + "]");
     return v->as_number();
+  }
+  /// [{"name": "wave right hand", "prompts": ["wave right hand", ...]}, ...]; other keys of an
+  /// action are ignored (room for more per-action facts).
+  static std::vector<ModelAction> actions_of(const json::Value& v, const std::string& where) {
+    if (!v.is_array()) throw Error(where + ": \"actions\" must be an array of {\"name\", \"prompts\"}");
+    std::vector<ModelAction> out;
+    for (std::size_t i = 0; i < v.as_array().size(); ++i) {
+      const json::Value& a = v.as_array()[i];
+      const std::string at = where + ": actions[" + std::to_string(i) + "]";
+      const json::Value* name = a.is_object() ? a.find("name") : nullptr;
+      const json::Value* prompts = a.is_object() ? a.find("prompts") : nullptr;
+      if (!name || !name->is_string() || name->as_string().empty()) throw Error(at + ": needs a non-empty \"name\"");
+      if (!prompts || !prompts->is_array() || prompts->as_array().empty())
+        throw Error(at + " (" + name->as_string() + "): needs \"prompts\", a non-empty array of strings");
+      ModelAction action{name->as_string(), {}};
+      for (const json::Value& p : prompts->as_array()) {
+        if (!p.is_string() || p.as_string().empty()) throw Error(at + " (" + action.name + "): every prompt must be a non-empty string");
+        action.prompts.push_back(p.as_string());
+      }
+      out.push_back(std::move(action));
+    }
+    return out;
   }
   static affect::VaStats va_stats_of(const io::SafeTensors& f) {
     auto read = [&](const char* name, std::size_t n, double* out) {

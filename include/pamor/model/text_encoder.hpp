@@ -56,6 +56,13 @@ template <class Text> class TextEncoder {
   TextEncoder(const TextEncoder&) = delete;  // projection_ points into projection_t_
   TextEncoder& operator=(const TextEncoder&) = delete;
 
+  /// Whether the encoder has its own row for token `id`: always with the full table; with a
+  /// compact one, unless `id` is sent to the shared row 0.
+  bool knows_token(std::int32_t id) const noexcept {
+    return id >= 0 && std::size_t(id) < kVocabSize && (!token_map_ || token_map_[id] != 0);
+  }
+  bool compact_vocabulary() const noexcept { return token_map_ != nullptr; }
+
   /// ids: kContext token ids (SOT, BPE, EOT, zero padding); eot: the EOT position. Returns false
   /// (and leaves `out` alone) if an id or the EOT position is out of range.
   template <class Observer = NoTrace>
