@@ -186,14 +186,21 @@ class PriorStageTest(unittest.TestCase):
 
     def test_latent_cache_equals_encoder(self):
         from pamor_train.mvae import MotionVAE
+        from pamor_train.train.prior_stage import LatentCache
         cfg = C.preset("tiny")
         torch.manual_seed(0)
         mvae = MotionVAE(cfg.mvae).eval()
         w = data_mod.load_windows(self.corpus, "train")
-        z = data_mod.encode_latents(mvae, w, batch=7)
         with torch.no_grad():
-            mu, _ = mvae.encode(mvae.norm.normalize(w.batch(torch.arange(len(w)))))
-        np.testing.assert_allclose(z.numpy(), mvae.to_diffusion(mu).numpy(), rtol=1e-5, atol=1e-6)
+            want = mvae.to_diffusion(mvae.encode(mvae.norm.normalize(w.batch(torch.arange(len(w)))))[0])
+        cache = LatentCache(mvae, w, "cpu")
+        g = torch.Generator().manual_seed(3)
+        for _ in range(6):   # overlapping batches: some windows come from the cache, some are new
+            idx = torch.randint(len(w), (40,), generator=g)
+            got = cache(idx, mvae.norm.normalize(w.batch(idx)))
+            np.testing.assert_allclose(got.numpy(), want[idx].numpy(), rtol=1e-5, atol=1e-6)
+        self.assertEqual(cache.encoded, int(cache.have.sum()))     # each window encoded once
+        self.assertLess(cache.encoded, 6 * 40)
 
     def test_converged_detects_a_flat_held_out_loss(self):
         from pamor_train.train import prior_stage

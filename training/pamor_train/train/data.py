@@ -93,19 +93,3 @@ def balanced_weights(w: Windows, bins: int = 5, min_count: int = 50) -> torch.Te
     key = (w.action * bins + cell[:, 0]) * bins + cell[:, 1]
     _, inverse, counts = torch.unique(key, return_inverse=True, return_counts=True)
     return 1.0 / counts[inverse].clamp_min(min_count).double()
-
-
-@torch.no_grad()
-def encode_latents(mvae, w: Windows, batch: int = 4096, device=None, progress=None) -> torch.Tensor:
-    """The frozen MVAE's clean latent (the posterior mean, in the diffusion's scaled space) of every
-    window, [n, latent] float32: computed once so that the priors' training does not re-run the
-    encoder on every batch."""
-    device = device or next(mvae.parameters()).device
-    out = torch.empty(len(w), mvae.cfg.latent, dtype=torch.float32)
-    for i in range(0, len(w), batch):
-        idx = torch.arange(i, min(i + batch, len(w)))
-        mu, _ = mvae.encode(mvae.norm.normalize(w.batch(idx).to(device)))
-        out[idx] = mvae.to_diffusion(mu).float().cpu()
-        if progress:
-            progress(int(idx[-1]) + 1)
-    return out

@@ -5,15 +5,14 @@ reconstruction, forward-kinematic, temporal and floor terms on the motion the fr
 of the prediction (on every k-th sample of the batch, k = batch / decode_batch, to keep two-core
 training inside its budget).
 
-Speed: the windows' clean latents are encoded once (`data.encode_latents`, cached in the run
-folder) instead of on every batch. Balance: with "balance" in the stage config, windows are drawn
+Speed: each window's clean latent is encoded once, the first time it is drawn (`LatentCache`),
+instead of on every batch. Balance: with "balance" in the stage config, windows are drawn
 with `data.balanced_weights` (equal chances per action x valence-arousal cell) instead of uniformly.
 
 Distributed: under `torchrun --nproc_per_node N` (gloo on CPU, NCCL on GPUs) every process draws the
 same global batch from the same seeded generator and trains on its own contiguous 1/N of it; the
 gradients are averaged by DistributedDataParallel, so N processes take the same steps as one
 process with the whole batch (tests/test_train.py checks this with 2 processes)."""
-import hashlib
 import os
 import time
 
@@ -35,30 +34,33 @@ def condition_batch(condition: str, windows, idx, text_table, gen):
     return windows.va[idx, 0 if condition == "valence" else 1][:, None]
 
 
-def _mvae_key(mvae, windows) -> str:
-    """Identifies a latent cache: the MVAE's weights and the windows it encodes."""
-    h = hashlib.sha256()
-    for k, v in sorted(mvae.state_dict().items()):
-        h.update(k.encode())
-        h.update(v.detach().cpu().float().numpy().tobytes())
-    h.update(windows.starts.numpy().tobytes())
-    h.update(windows.features[:: max(1, len(windows.features) // 4096)].numpy().tobytes())
-    return h.hexdigest()[:16]
+class LatentCache:
+    """The frozen MVAE's clean latent of every window, encoded the first time a batch draws it and
+    kept: the encoder then runs once per window instead of once per draw. (Encoding all of a
+    corpus's ~0.9 M training windows up front takes ~15 minutes on two cores, as long as the draws
+    of ~3,500 steps; lazily, a run pays only for the windows it draws.) The encoder is in eval mode
+    and deterministic, so a cached latent is the one it would compute again."""
 
+    def __init__(self, mvae, windows, device):
+        self.mvae, self.windows, self.device = mvae, windows, device
+        self.z = torch.zeros(len(windows), mvae.cfg.latent, dtype=torch.float32)
+        self.have = torch.zeros(len(windows), dtype=torch.bool)
+        self.encoded = 0
 
-def latents(mvae, windows, out_dir: str, device) -> torch.Tensor:
-    """The windows' clean latents, from RUN/latents-<key>.pt or encoded now (by rank 0; the other
-    ranks wait for the file)."""
-    path = os.path.join(out_dir, f"latents-{_mvae_key(mvae, windows)}.pt")
-    rank, world = common.dist_info()
-    if rank == 0 and not os.path.exists(path):
-        t0 = time.time()
-        bar = common.Progress(len(windows), "latents")
-        z = data_mod.encode_latents(mvae, windows, device=device, progress=lambda n: bar.update(n, {}))
-        common.save_checkpoint(path, z)
-        print(f"[latents] {len(windows)} windows encoded in {time.time() - t0:.0f} s -> {path}", flush=True)
-    common.barrier()
-    return torch.load(path, map_location="cpu")
+    @torch.no_grad()
+    def __call__(self, idx: torch.Tensor, x_norm: torch.Tensor) -> torch.Tensor:
+        """idx [B] window indices, x_norm their normalised features [B, 10, 69] -> z0 [B, latent]."""
+        pos = torch.nonzero(~self.have[idx]).flatten()
+        if len(pos):
+            # One encode per missing window, even when a batch draws it twice.
+            order = torch.sort(idx[pos], stable=True).indices
+            ids = idx[pos][order]
+            first = pos[order][torch.cat([torch.tensor([True]), ids[1:] != ids[:-1]])]
+            z = self.mvae.to_diffusion(self.mvae.encode(x_norm[first.to(x_norm.device)])[0]).float().cpu()
+            self.z[idx[first]] = z
+            self.have[idx[first]] = True
+            self.encoded += len(first)
+        return self.z[idx].to(self.device)
 
 
 class HeldOut:
@@ -125,7 +127,7 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
     step, log, ck = common.resume(ck_path, {"model": prior}, opt, gen, f"prior {condition}")
     done = bool(ck.get("converged"))   # a resumed run whose held-out loss had gone flat stays stopped
     model = torch.nn.parallel.DistributedDataParallel(prior) if world > 1 else prior
-    z_all = latents(mvae, windows, out_dir, dev) if tcfg.get("cache_latents", True) else None
+    cache = LatentCache(mvae, windows, dev) if tcfg.get("cache_latents", True) else None
     weights = data_mod.balanced_weights(windows, tcfg.get("balance_bins", 5), tcfg.get("balance_min", 50)) \
         if tcfg.get("balance") else None
     w = tcfg["weights"]
@@ -148,8 +150,8 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
         noise = torch.randn(batch, cfg.mvae.latent, generator=gen)
         idx, cond, uncond, t, noise = idx[mine], cond[mine].to(dev), uncond[mine].to(dev), t[mine].to(dev), noise[mine].to(dev)
         x = mvae.norm.normalize(windows.batch(idx).to(dev))
-        if z_all is not None:
-            z0 = z_all[idx].to(dev)
+        if cache is not None:
+            z0 = cache(idx, x)
         else:
             with torch.no_grad():
                 z0 = mvae.to_diffusion(mvae.encode(x)[0])
@@ -174,6 +176,8 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
         info = {"loss": loss.item(), "huber": huber.item(), "recon": recon.item(), "fk": terms["fk"].item()}
         if "floor" in terms:
             info["floor"] = terms["floor"].item()
+        if cache is not None and (step % log_every == 0 or step == steps):
+            info["cached"] = float(cache.have.float().mean())
         if bar:
             bar.update(step, info)
         stop = False
