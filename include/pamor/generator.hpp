@@ -119,11 +119,17 @@ template <class Preset> class Generator {
   bool set_valence(float v) noexcept { return set_unit(valence_, v); }
   bool set_arousal(float a) noexcept { return set_unit(arousal_, a); }
 
-  /// Guidance weights, each clamped to [0, 20]; a non-finite weight rejects the whole set.
+  /// Guidance weights, each clamped to [0, 20], and the variants (diffusion/composer.hpp):
+  /// affect_steps clamped to [1, 10], rescale to [0, 1]. A non-finite weight or rescale rejects
+  /// the whole set (returns false; the guidance is unchanged).
   bool set_guidance(const diffusion::Guidance& g) noexcept {
-    if (!std::isfinite(g.text) || !std::isfinite(g.valence) || !std::isfinite(g.arousal)) return false;
+    if (!std::isfinite(g.text) || !std::isfinite(g.valence) || !std::isfinite(g.arousal) || !std::isfinite(g.rescale)) return false;
     auto clamp = [](float x) { return std::min(std::max(x, 0.0f), 20.0f); };
-    guidance_ = {clamp(g.text), clamp(g.valence), clamp(g.arousal)};
+    guidance_.text = clamp(g.text);
+    guidance_.valence = clamp(g.valence);
+    guidance_.arousal = clamp(g.arousal);
+    guidance_.affect_steps = std::min(std::max(g.affect_steps, 1), int(model::kSampleSteps));
+    guidance_.rescale = std::min(std::max(g.rescale, 0.0f), 1.0f);
     return true;
   }
   const diffusion::Guidance& guidance() const noexcept { return guidance_; }

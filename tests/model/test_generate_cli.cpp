@@ -181,6 +181,31 @@ TEST(GenerateCli, GuidanceWeightsSelectThePriors) {
   EXPECT_NE(slurp(dir.file("c.csv")), slurp(dir.file("d.csv")));
 }
 
+// --guidance-steps and --guidance-rescale (the composer's variants): printed, they change the
+// motion, and at their defaults (10, 0) it is the motion without them, byte for byte.
+TEST(GenerateCli, GuidanceVariants) {
+  TempDir dir;
+  const std::string base = "--model " + kModel + " --prompt walk --seconds 1.2 --seed 4 --valence 0.6 --arousal -0.5";
+  Result r = run(base + " --out " + dir.file("plain.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("guidance: text 5, valence 2, arousal 2, affect steps 10 of 10, rescale 0\n"), std::string::npos) << r.output;
+  r = run(base + " --guidance-steps 10 --guidance-rescale 0 --out " + dir.file("defaults.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_EQ(slurp(dir.file("defaults.csv")), slurp(dir.file("plain.csv")));
+  r = run(base + " --guidance-steps 3 --out " + dir.file("steps.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("guidance: text 5, valence 2, arousal 2, affect steps 3 of 10, rescale 0\n"), std::string::npos) << r.output;
+  EXPECT_NE(slurp(dir.file("steps.csv")), slurp(dir.file("plain.csv")));
+  r = run(base + " --guidance 4,1,3 --guidance-rescale 0.5 --out " + dir.file("rescale.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("guidance: text 4, valence 1, arousal 3, affect steps 10 of 10, rescale 0.5\n"), std::string::npos) << r.output;
+  // Without affect weights the affect priors never run, whatever the steps: the commanded affect changes nothing.
+  const std::string walk = "--model " + kModel + " --prompt walk --seconds 1.2 --seed 4 --guidance 5,0,0 --guidance-rescale 0.3";
+  ASSERT_EQ(run(walk + " --guidance-steps 1 --valence 0.6 --out " + dir.file("a.csv")).status, 0);
+  ASSERT_EQ(run(walk + " --valence -0.9 --out " + dir.file("b.csv")).status, 0);
+  EXPECT_EQ(slurp(dir.file("a.csv")), slurp(dir.file("b.csv")));
+}
+
 // --batch runs each job as the single command with the same arguments would: the same CSV, byte
 // for byte, and the same measured affect (printed there with 2 decimals) and clamped count.
 TEST(GenerateCli, BatchEqualsSingleRuns) {
@@ -194,6 +219,11 @@ TEST(GenerateCli, BatchEqualsSingleRuns) {
       {R"({"prompt": "walk", "arousal": 0.5, "seed": 8, "seconds": 1.6, "guidance": [3, 0, 4.5], "out": ")" + dir.file("b1.csv") + "\"}",
        "--prompt walk --arousal 0.5 --seed 8 --seconds 1.6 --guidance 3,0,4.5"},
       {R"({"prompt": "wave right hand", "valence": -0.2, "out": ")" + dir.file("b2.csv") + "\"}", "--prompt \"wave right hand\" --valence -0.2"},
+      {R"({"prompt": "walk", "valence": 0.6, "seconds": 1.2, "guidance": [4, 1, 3], "guidance_steps": 3, "guidance_rescale": 0.5, "out": ")" +
+           dir.file("b3.csv") + "\"}",
+       "--prompt walk --valence 0.6 --seconds 1.2 --guidance 4,1,3 --guidance-steps 3 --guidance-rescale 0.5"},
+      {R"({"prompt": "walk", "arousal": -0.7, "seconds": 0.8, "guidance_rescale": 0.25, "out": ")" + dir.file("b4.csv") + "\"}",
+       "--prompt walk --arousal -0.7 --seconds 0.8 --guidance-rescale 0.25"},
   };
   std::string text;
   for (const Job& j : jobs) text += j.json + "\n";
@@ -225,6 +255,13 @@ TEST(GenerateCli, BatchEqualsSingleRuns) {
     EXPECT_NE(s.output.find("guidance: text " + pamor::json::number(rec.at("guidance").as_array()[0].as_number())), std::string::npos)
         << s.output;
     EXPECT_EQ(rec.at("ms").as_array().size(), 3u);
+    // The variants are echoed (the model's defaults where the job sets none), as the single run prints them.
+    const double steps = rec.at("guidance_steps").as_number(), phi = rec.at("guidance_rescale").as_number();
+    EXPECT_EQ(steps, i == 3 ? 3.0 : 10.0) << line;
+    EXPECT_EQ(phi, i == 3 ? 0.5 : i == 4 ? 0.25 : 0.0) << line;
+    EXPECT_NE(s.output.find("affect steps " + std::to_string(int(steps)) + " of 10, rescale " + pamor::json::number(phi) + "\n"),
+              std::string::npos)
+        << s.output;
   }
   EXPECT_EQ(i, jobs.size());
   EXPECT_EQ(pamor::json::parse(slurp(results).substr(0, slurp(results).find('\n'))).at("guidance").as_array()[1].as_number(), 2.0);
@@ -246,6 +283,13 @@ TEST(GenerateCli, BadBatchFilesFailCleanly) {
       {"[1, 2]\n", "b.jsonl:1: a job is a JSON object"},
       {"{\"prompt\": \"walk\", \"guidance\": [5, 2]}\n", "\"guidance\" must be [text, valence, arousal]"},
       {"{\"prompt\": \"walk\", \"seed\": 1.5}\n", "\"seed\" must be a whole number"},
+      {"{\"prompt\": \"walk\", \"guidance_steps\": 0}\n", "b.jsonl:1: \"guidance_steps\" must be a whole number in [1, 10]"},
+      {"{\"prompt\": \"walk\"}\n{\"prompt\": \"walk\", \"guidance_steps\": 11}\n", "b.jsonl:2: \"guidance_steps\" must be a whole number in [1, 10]"},
+      {"{\"prompt\": \"walk\", \"guidance_steps\": 2.5}\n", "\"guidance_steps\" must be a whole number in [1, 10]"},
+      {"{\"prompt\": \"walk\", \"guidance_steps\": \"3\"}\n", "\"guidance_steps\" must be a whole number in [1, 10]"},
+      {"{\"prompt\": \"walk\", \"guidance_rescale\": -0.1}\n", "b.jsonl:1: \"guidance_rescale\" must be a number in [0, 1]"},
+      {"{\"prompt\": \"walk\", \"guidance_rescale\": 1.5}\n", "\"guidance_rescale\" must be a number in [0, 1]"},
+      {"{\"prompt\": \"walk\", \"guidance_rescale\": null}\n", "\"guidance_rescale\" must be a number in [0, 1]"},
   };
   for (const Case& c : cases) {
     const Result r = run("--model " + kModel + " --batch " + dir.write("b.jsonl", c.jobs) + " --results " + results);
@@ -256,7 +300,8 @@ TEST(GenerateCli, BadBatchFilesFailCleanly) {
   }
   const std::string ok = "--model " + kModel + " --batch " + dir.write("ok.jsonl", "{\"prompt\": \"walk\"}\n");
   for (const std::string& extra : {std::string(" --results " + results + " --prompt walk"), " --results " + results + " --out x.csv",
-                                   std::string(" --results " + results + " --seed 2"), std::string("")}) {
+                                   std::string(" --results " + results + " --seed 2"), " --results " + results + " --guidance-steps 3",
+                                   " --results " + results + " --guidance-rescale 0.5", std::string("")}) {
     const Result r = run(ok + extra);
     EXPECT_EQ(r.status, 2) << extra << "\n" << r.output;
     EXPECT_FALSE(exists(results)) << extra;
@@ -321,6 +366,13 @@ TEST(GenerateCli, BadInputFailsCleanly) {
       {ok + " --guidance 5,2", 2, "--guidance needs 3 numbers"},
       {ok + " --guidance 5,2,-1", 2, "--guidance weights must be in [0, 20]"},
       {ok + " --guidance 5,2,nan", 2, "--guidance needs 3 numbers"},
+      {ok + " --guidance-steps 0", 2, "--guidance-steps must be in [1, 10], got 0"},
+      {ok + " --guidance-steps 11", 2, "--guidance-steps must be in [1, 10], got 11"},
+      {ok + " --guidance-steps 2.5", 2, "--guidance-steps must be a whole number"},
+      {ok + " --guidance-steps many", 2, "--guidance-steps must be a whole number"},
+      {ok + " --guidance-rescale 1.5", 2, "--guidance-rescale must be in [0, 1]"},
+      {ok + " --guidance-rescale -0.1", 2, "--guidance-rescale must be in [0, 1]"},
+      {ok + " --guidance-rescale nan", 2, "--guidance-rescale must be a number"},
   };
   for (const Case& c : cases) {
     const Result r = run(c.args);
@@ -402,7 +454,8 @@ TEST(InfoCli, DescribesChecksAndSelfTests) {
   const std::string model = std::string(PAMOR_GOLDEN_DIR) + "/tiny-selftest";
   Result r = run("--model " + model, "info");
   ASSERT_EQ(r.status, 0) << r.output;
-  for (const char* s : {"preset     tiny", "mvae.safetensors", "prior arousal", "selftest.safetensors"})
+  for (const char* s : {"preset     tiny", "mvae.safetensors", "prior arousal", "selftest.safetensors",
+                        "guidance   text 5, valence 2, arousal 2, affect steps 10 of 10, rescale 0 (defaults"})
     EXPECT_NE(r.output.find(s), std::string::npos) << s << "\n" << r.output;
   r = run("--model " + model + " --selftest", "info");
   EXPECT_EQ(r.status, 0) << r.output;

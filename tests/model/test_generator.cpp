@@ -107,6 +107,8 @@ void no_allocation_per_primitive(std::size_t threads) {
     for (int i = 0; i < 5; ++i) {
       gen->set_valence(0.1f * float(i));
       gen->set_arousal(-0.1f * float(i));
+      // The guidance variants on (affect terms on the first steps only, rescaling), changed live.
+      gen->set_guidance({5.0f, 2.0f, 2.0f, 3 + i, i == 0 ? 0.0f : 0.2f * float(i)});
       gen->next();
     }
     allocations = scope.count();
@@ -233,6 +235,21 @@ TEST(Generator, LiveCommandsAreClampedOrRefused) {
   EXPECT_TRUE(gen->set_guidance({50.0f, -1.0f, 2.0f}));
   EXPECT_EQ(gen->guidance().text, 20.0f);
   EXPECT_EQ(gen->guidance().valence, 0.0f);
+  // The guidance variants: clamped as the weights are; a non-finite rescale rejects the whole set.
+  EXPECT_EQ(gen->guidance().affect_steps, 10);
+  EXPECT_EQ(gen->guidance().rescale, 0.0f);
+  EXPECT_TRUE(gen->set_guidance({5.0f, 2.0f, 2.0f, 0, 1.5f}));
+  EXPECT_EQ(gen->guidance().affect_steps, 1);
+  EXPECT_EQ(gen->guidance().rescale, 1.0f);
+  EXPECT_TRUE(gen->set_guidance({5.0f, 2.0f, 2.0f, 99, -0.5f}));
+  EXPECT_EQ(gen->guidance().affect_steps, 10);
+  EXPECT_EQ(gen->guidance().rescale, 0.0f);
+  EXPECT_TRUE(gen->set_guidance({5.0f, 2.0f, 2.0f, 4, 0.25f}));
+  EXPECT_FALSE(gen->set_guidance({5.0f, 2.0f, 2.0f, 3, NAN}));
+  EXPECT_FALSE(gen->set_guidance({5.0f, 2.0f, 2.0f, 3, INFINITY}));
+  EXPECT_EQ(gen->guidance().affect_steps, 4);
+  EXPECT_EQ(gen->guidance().rescale, 0.25f);
+  EXPECT_EQ(gen->guidance().text, 5.0f);
   // Output joint angles are always inside the URDF limits.
   gen->set_prompt("jump");
   gen->reset(RobotPose<float>{});
@@ -324,6 +341,49 @@ TEST_F(DamagedModel, ActionsAreOptionalAndChecked) {
     write("manifest.json", base + ", \"actions\": " + actions + "}");
     EXPECT_NE(error().find("manifest.json: "), std::string::npos) << error();
     EXPECT_NE(error().find(message), std::string::npos) << actions << ": " << error();
+  }
+}
+
+// The manifest's optional guidance variants: absent, the defaults; valid, the model's default
+// guidance; out of range or of the wrong type, a clear error naming the manifest.
+TEST_F(DamagedModel, GuidanceVariantsAreOptionalAndChecked) {
+  const std::string manifest = read("manifest.json");
+  const json::Value parsed = json::parse(manifest, "manifest");
+  ASSERT_TRUE(parsed.at("diffusion").at("guidance").find("affect_steps"));  // export writes them always
+  // Without them (as older folders are): the defaults.
+  auto with_guidance = [&](const std::string& extra) {
+    const std::string key = "\"guidance\": {";
+    const std::size_t at = manifest.find(key);
+    const std::size_t end = manifest.find('}', at);
+    EXPECT_NE(at, std::string::npos);
+    return manifest.substr(0, at) + key + "\"text\": 5.0, \"valence\": 2.0, \"arousal\": 2.0" + extra + manifest.substr(end);
+  };
+  write("manifest.json", with_guidance(""));
+  {
+    const model::ModelFolder f = model::ModelFolder::open(dir_);
+    EXPECT_EQ(f.default_guidance.affect_steps, 10);
+    EXPECT_EQ(f.default_guidance.rescale, 0.0f);
+    EXPECT_EQ(f.default_guidance.text, 5.0f);
+  }
+  write("manifest.json", with_guidance(", \"affect_steps\": 4, \"rescale\": 0.7"));
+  {
+    const model::ModelFolder f = model::ModelFolder::open(dir_);
+    EXPECT_EQ(f.default_guidance.affect_steps, 4);
+    EXPECT_EQ(f.default_guidance.rescale, 0.7f);
+    auto gen = open<model::TinyPreset>(dir_);
+    EXPECT_EQ(gen->guidance().affect_steps, 4);  // the generator starts with the model's defaults
+    EXPECT_EQ(gen->guidance().rescale, 0.7f);
+  }
+  for (const auto& [extra, message] : std::vector<std::pair<std::string, std::string>>{
+           {", \"affect_steps\": 0", "diffusion.guidance.affect_steps must be a whole number in [1, 10]"},
+           {", \"affect_steps\": 11", "diffusion.guidance.affect_steps must be a whole number in [1, 10]"},
+           {", \"affect_steps\": 2.5", "diffusion.guidance.affect_steps must be a whole number in [1, 10]"},
+           {", \"affect_steps\": \"3\"", "diffusion.guidance.affect_steps must be a whole number in [1, 10]"},
+           {", \"rescale\": -0.1", "diffusion.guidance.rescale must be a number in [0, 1]"},
+           {", \"rescale\": 1.5", "diffusion.guidance.rescale must be a number in [0, 1]"},
+           {", \"rescale\": true", "diffusion.guidance.rescale must be a number in [0, 1]"}}) {
+    write("manifest.json", with_guidance(extra));
+    EXPECT_NE(error().find("manifest.json: " + message), std::string::npos) << extra << ": " << error();
   }
 }
 

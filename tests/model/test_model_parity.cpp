@@ -9,6 +9,7 @@
 #include <iterator>
 #include <memory>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "pamor/diffusion/composer.hpp"
@@ -233,7 +234,8 @@ TYPED_TEST(ModelParity, ScheduleFromAlphasCumprod) {
 // ẑ0 and the latent after every step, and the decoded frames, match; the last 2 decoded frames
 // become the next history.
 template <class Motion>
-void check_rollout(const Golden& g, const std::string& prefix, const diffusion::Guidance& guidance, std::size_t primitives) {
+void check_rollout(const Golden& g, const std::string& prefix, const diffusion::Guidance& guidance, std::size_t primitives,
+                   std::vector<diffusion::SampleCalls>* calls = nullptr) {
   io::SafeTensors mvae_file = io::SafeTensors::load(g.dir + "/mvae.safetensors");
   io::SafeTensors text_file = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
   io::SafeTensors valence_file = io::SafeTensors::load(g.dir + "/prior_valence.safetensors");
@@ -268,7 +270,8 @@ void check_rollout(const Golden& g, const std::string& prefix, const diffusion::
       worst_z0 = std::max(worst_z0, relative_error(z0, want_z0 + k * kLatentDim, kLatentDim));
       if (want_z) worst_z = std::max(worst_z, relative_error(zk, want_z + k * kLatentDim, kLatentDim));
     };
-    diffusion::sample(composer, schedule, c, guidance, history.data(), z.data(), noise, *scratch, on_step);
+    const diffusion::SampleCalls step_calls = diffusion::sample(composer, schedule, c, guidance, history.data(), z.data(), noise, *scratch, on_step);
+    if (calls) calls->push_back(step_calls);
     EXPECT_LT(relative_error(z.data(), g(prefix + ".latent") + p * kLatentDim, kLatentDim), kTolerance) << prefix << " " << p;
     // The decoder takes the unscaled latent.
     for (float& v : z) v *= norm.latent_scale();
@@ -307,6 +310,98 @@ TYPED_TEST(ModelParity, GuidanceThatSkipsPriors) {
   const Golden g(TestFixture::preset_name());
   check_rollout<typename TestFixture::Motion>(g, "alt0", guidance_of(g, "alt0.guidance"), 1);
   check_rollout<typename TestFixture::Motion>(g, "alt1", guidance_of(g, "alt1.guidance"), 1);
+}
+
+diffusion::Guidance variant_of(const Golden& g, const std::string& name) {
+  diffusion::Guidance v = guidance_of(g, name + ".guidance");
+  v.affect_steps = int(g.file.tensor<std::int64_t>(name + ".affect_steps").data[0]);
+  v.rescale = float(g(name + ".rescale")[0]);
+  return v;
+}
+
+// The guidance variants (affect terms on the first K steps, guidance rescaling; golden.py's
+// VARIANT_GUIDANCE) over a 2-primitive rollout; the valence prior runs on exactly the steps the
+// reference ran it on.
+TYPED_TEST(ModelParity, GuidanceVariants) {
+  const Golden g(TestFixture::preset_name());
+  for (int j = 0; j < 4; ++j) {
+    const std::string name = "variant" + std::to_string(j);
+    const diffusion::Guidance v = variant_of(g, name);
+    std::vector<diffusion::SampleCalls> calls;
+    check_rollout<typename TestFixture::Motion>(g, name, v, 2, &calls);
+    const std::int64_t* want = g.file.tensor<std::int64_t>(name + ".valence_calls").data;
+    ASSERT_EQ(calls.size(), 2u);
+    for (std::size_t p = 0; p < 2; ++p) {
+      std::size_t evaluated = 0;
+      for (std::size_t k = 0; k < model::kSampleSteps; ++k) {
+        EXPECT_EQ(calls[p][k].valence_batch, want[p * 10 + k] ? 2 : 0) << name << " p " << p << " k " << k;
+        EXPECT_EQ(calls[p][k].arousal_batch, calls[p][k].valence_batch) << name << " k " << k;
+        EXPECT_EQ(calls[p][k].text_batch, v.text != 0.0f ? 2 : 1);
+        evaluated += calls[p][k].valence_batch != 0;
+        // The noisiest affect_steps steps, k = 9 .. 10 - affect_steps.
+        EXPECT_EQ(calls[p][k].valence_batch != 0, k + std::size_t(v.affect_steps) >= model::kSampleSteps) << name << " k " << k;
+      }
+      EXPECT_EQ(evaluated, std::size_t(v.affect_steps)) << name;
+    }
+  }
+  EXPECT_EQ(variant_of(g, "variant0").affect_steps, 3);
+}
+
+// The variants at their defaults (affect_steps 10, rescale 0) are the plain formula bit for bit, at
+// every step; affect_steps K is the plain formula with the affect weights on the noisiest K steps
+// and with them 0 on the later ones, bit for bit.
+template <class Motion> struct PlainFormula {
+  const model::TextPrior<Motion>& text;
+  const model::ScalarPrior<Motion>& valence;
+  const model::ScalarPrior<Motion>& arousal;
+  // The composer as it was before the variants: ẑ_text^u + Σ λ_i (ẑ_i^c − ẑ_i^u).
+  void operator()(const diffusion::Conditions& c, float lt, float lv, float la, int step, const float* history, const float* z_t,
+                  float* z0, typename diffusion::Composer<Motion>::Scratch& s) const {
+    text.predict_pair(c.text_embedding, step, history, z_t, s.out, s.pair);
+    for (std::size_t i = 0; i < kLatentDim; ++i) z0[i] = s.out[kLatentDim + i] + lt * (s.out[i] - s.out[kLatentDim + i]);
+    for (const auto& [prior, value, lambda] : {std::tuple{&valence, c.valence, lv}, std::tuple{&arousal, c.arousal, la}}) {
+      if (lambda == 0.0f) continue;
+      prior->predict_pair(&value, step, history, z_t, s.out, s.pair);
+      for (std::size_t i = 0; i < kLatentDim; ++i) z0[i] += lambda * (s.out[i] - s.out[kLatentDim + i]);
+    }
+  }
+};
+
+TYPED_TEST(ModelParity, DefaultVariantsAreThePlainFormulaBitForBit) {
+  using M = typename TestFixture::Motion;
+  const Golden g(TestFixture::preset_name());
+  io::SafeTensors text_file = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
+  io::SafeTensors valence_file = io::SafeTensors::load(g.dir + "/prior_valence.safetensors");
+  io::SafeTensors arousal_file = io::SafeTensors::load(g.dir + "/prior_arousal.safetensors");
+  auto text = std::make_unique<model::TextPrior<M>>(text_file);
+  auto valence = std::make_unique<model::ScalarPrior<M>>(valence_file);
+  auto arousal = std::make_unique<model::ScalarPrior<M>>(arousal_file);
+  const auto abar = text_file.tensor<double>("diffusion.alphas_cumprod");
+  const auto schedule = diffusion::RespacedSchedule::from_alphas_cumprod(abar.data, abar.numel, text_file.source());
+  const diffusion::Composer<M> composer(text.get(), valence.get(), arousal.get());
+  const PlainFormula<M> plain{*text, *valence, *arousal};
+  auto scratch = std::make_unique<typename diffusion::Composer<M>::Scratch>();
+  const auto embedding = to_float(g("rollout.text_embedding"), model::kTextEmbedDim);
+  const diffusion::Conditions c{embedding.data(), 0.5f, -0.3f};
+  const auto history = to_float(g("rollout.history"), 2 * kFeatures);
+  diffusion::Guidance defaults;
+  defaults.affect_steps = 10;
+  defaults.rescale = 0.0f;
+  diffusion::Guidance three = defaults;
+  three.affect_steps = 3;
+  for (std::size_t k = 0; k < model::kSampleSteps; ++k) {
+    const int step = schedule.timesteps[k];
+    const auto z_t = to_float(g("rollout.z") + k * kLatentDim, kLatentDim);  // some latent on the way
+    float got[kLatentDim], want[kLatentDim];
+    const diffusion::StepCalls calls = composer.compose(c, defaults, step, history.data(), z_t.data(), got, *scratch, k);
+    EXPECT_EQ(calls.valence_batch, 2);
+    plain(c, 5.0f, 2.0f, 2.0f, step, history.data(), z_t.data(), want, *scratch);
+    EXPECT_EQ(std::memcmp(got, want, sizeof got), 0) << "defaults, k " << k;
+    composer.compose(c, three, step, history.data(), z_t.data(), got, *scratch, k);
+    const bool affect = k >= 7;
+    plain(c, 5.0f, affect ? 2.0f : 0.0f, affect ? 2.0f : 0.0f, step, history.data(), z_t.data(), want, *scratch);
+    EXPECT_EQ(std::memcmp(got, want, sizeof got), 0) << "affect_steps 3, k " << k;
+  }
 }
 
 }  // namespace

@@ -11,12 +11,13 @@ namespace pamor::cli {
 int cmd_generate(int argc, char** argv) {
   const Args args(argc, argv,
                   {"--model", "--prompt", "--valence", "--arousal", "--seconds", "--seed", "--out", "--fps", "--script",
-                   "--threads", "--tokenizer", "--guidance", "--batch", "--results"},
+                   "--threads", "--tokenizer", "--guidance", "--guidance-steps", "--guidance-rescale", "--batch", "--results"},
                   {"--no-ground-correction", "--strict-prompt"});
   // Usage errors before the model is read.
   if (args.has("--batch")) {
     // A batch takes every rollout's conditions from its jobs file.
-    for (const char* single : {"--prompt", "--out", "--valence", "--arousal", "--seconds", "--seed", "--script", "--guidance"})
+    for (const char* single : {"--prompt", "--out", "--valence", "--arousal", "--seconds", "--seed", "--script", "--guidance",
+                               "--guidance-steps", "--guidance-rescale"})
       if (args.has(single)) throw UsageError(std::string(single) + " is for a single rollout; with --batch each job sets its own");
     args.str("--results");
   } else {

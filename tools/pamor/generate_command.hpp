@@ -240,7 +240,8 @@ inline std::string result_line(std::size_t i, const GenerateJob& job, const diff
   auto rounded = [](double x) { return json::number(std::round(x * 1000.0) / 1000.0); };
   std::string s = "{\"job\":" + std::to_string(i) + ",\"prompt\":" + json::quote(job.prompt) + ",\"valence\":" + json::number(job.valence) +
                   ",\"arousal\":" + json::number(job.arousal) + ",\"seed\":" + std::to_string(job.seed) + ",\"guidance\":[" +
-                  float_text(g.text) + "," + float_text(g.valence) + "," + float_text(g.arousal) + "],\"clamped\":" +
+                  float_text(g.text) + "," + float_text(g.valence) + "," + float_text(g.arousal) + "],\"guidance_steps\":" +
+                  std::to_string(g.affect_steps) + ",\"guidance_rescale\":" + float_text(g.rescale) + ",\"clamped\":" +
                   std::to_string(r.clamped) + ",\"ground_lift\":" + json::number(double(r.ground_lift)) + ",\"ms\":[" + rounded(ms[0]) + "," + rounded(ms[1]) + "," + rounded(ms[2]) +
                   "],\"primitives\":[";
   for (std::size_t k = 0; k < r.primitives.size(); ++k)
@@ -272,7 +273,7 @@ template <class Preset> int run_generate_batch(const Args& args) {
   std::size_t primitives = 0;
   for (std::size_t i = 0; i < jobs.size(); ++i) {
     const GenerateJob& job = jobs[i];
-    gen->set_guidance(job.guidance.value_or(model_guidance));
+    gen->set_guidance(job_guidance(job, model_guidance));
     RolloutSpec spec;
     spec.prompt = job.prompt;
     spec.valence = job.valence, spec.arousal = job.arousal;
@@ -307,9 +308,21 @@ template <class Preset> int run_generate(const Args& args) {
     for (double w : guidance)
       if (!(w >= 0.0 && w <= 20.0)) throw UsageError("--guidance weights must be in [0, 20], got '" + args.str("--guidance") + "'");
   }
+  const long long guidance_steps = args.integer("--guidance-steps", 0, 1, (long long)model::kSampleSteps);  // 0: absent
+  double guidance_rescale = -1.0;                                                                       // < 0: absent
+  if (args.has("--guidance-rescale")) {
+    guidance_rescale = args.number("--guidance-rescale", false);
+    if (!(guidance_rescale >= 0.0 && guidance_rescale <= 1.0))
+      throw UsageError("--guidance-rescale must be in [0, 1], got '" + args.str("--guidance-rescale") + "'");
+  }
   const std::string model_dir = args.str("--model");
   auto gen = Generator<Preset>::load(model_dir, opt);
-  if (!guidance.empty()) gen->set_guidance({float(guidance[0]), float(guidance[1]), float(guidance[2])});
+  // What is not given stays the model's default (the manifest's diffusion.guidance).
+  diffusion::Guidance g = gen->guidance();
+  if (!guidance.empty()) g.text = float(guidance[0]), g.valence = float(guidance[1]), g.arousal = float(guidance[2]);
+  if (guidance_steps > 0) g.affect_steps = int(guidance_steps);
+  if (guidance_rescale >= 0.0) g.rescale = float(guidance_rescale);
+  gen->set_guidance(g);
 
   const double seconds = args.has("--seconds") ? args.number("--seconds", true) : 10.0;
   if (seconds > 24 * 3600.0) throw UsageError("--seconds must be at most 86400");
@@ -326,8 +339,9 @@ template <class Preset> int run_generate(const Args& args) {
   check_prompts(*gen, prompts, opt.strict_prompts);
 
   const G1Kinematics<double> fk;
-  std::printf("guidance: text %.3g, valence %.3g, arousal %.3g\n", double(gen->guidance().text), double(gen->guidance().valence),
-              double(gen->guidance().arousal));
+  std::printf("guidance: text %.3g, valence %.3g, arousal %.3g, affect steps %d of %zu, rescale %.3g\n", double(gen->guidance().text),
+              double(gen->guidance().valence), double(gen->guidance().arousal), gen->guidance().affect_steps, model::kSampleSteps,
+              double(gen->guidance().rescale));
   std::printf("primitive   t(s)  valence cmd/meas  arousal cmd/meas  prompt\n");
   const Rollout r = rollout(*gen, spec, fk, [](std::size_t k, const MeasuredPrimitive& m) {
     std::printf("%9zu %6.1f  %+5.2f / %+5.2f    %+5.2f / %+5.2f    %s\n", k, m.t, m.valence, m.v, m.arousal, m.a, m.prompt.c_str());

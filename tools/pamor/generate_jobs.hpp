@@ -23,9 +23,20 @@ struct GenerateJob {
   double valence = 0.0, arousal = 0.0;
   std::uint64_t seed = 1;
   double seconds = 10.0;
-  std::optional<diffusion::Guidance> guidance;  ///< empty: the model's default
+  std::optional<diffusion::Guidance> guidance;  ///< the weights only; empty: the model's default
+  std::optional<int> guidance_steps;            ///< affect_steps; empty: the model's default
+  std::optional<float> guidance_rescale;        ///< rescale; empty: the model's default
   std::string out;                              ///< empty: no motion CSV
 };
+
+/// The guidance a job runs with: the model's, with what the job sets replaced.
+inline diffusion::Guidance job_guidance(const GenerateJob& job, const diffusion::Guidance& model) {
+  diffusion::Guidance g = model;
+  if (job.guidance) g.text = job.guidance->text, g.valence = job.guidance->valence, g.arousal = job.guidance->arousal;
+  if (job.guidance_steps) g.affect_steps = *job.guidance_steps;
+  if (job.guidance_rescale) g.rescale = *job.guidance_rescale;
+  return g;
+}
 
 namespace jobs_detail {
 
@@ -83,12 +94,18 @@ inline std::vector<GenerateJob> read_jobs(const std::string& path) {
         job.guidance = diffusion::Guidance{float(number_in(g[0], where, "guidance", 0.0, 20.0, "[0, 20] (each weight)")),
                                            float(number_in(g[1], where, "guidance", 0.0, 20.0, "[0, 20] (each weight)")),
                                            float(number_in(g[2], where, "guidance", 0.0, 20.0, "[0, 20] (each weight)"))};
+      } else if (key == "guidance_steps") {
+        if (!v.is_number() || v.as_number() != std::floor(v.as_number()) || v.as_number() < 1 || v.as_number() > double(model::kSampleSteps))
+          throw Error(where + ": \"guidance_steps\" must be a whole number in [1, " + std::to_string(model::kSampleSteps) + "]");
+        job.guidance_steps = int(v.as_number());
+      } else if (key == "guidance_rescale") {
+        job.guidance_rescale = float(number_in(v, where, "guidance_rescale", 0.0, 1.0, "[0, 1]"));
       } else if (key == "out") {
         if (!v.is_string() || v.as_string().empty()) throw Error(where + ": \"out\" must be a non-empty path");
         if (!outs.insert(v.as_string()).second) throw Error(where + ": \"out\" " + v.as_string() + " is written by an earlier job too");
         job.out = v.as_string();
       } else {
-        throw Error(where + ": unknown key \"" + key + "\" (prompt, valence, arousal, seed, seconds, guidance, out)");
+        throw Error(where + ": unknown key \"" + key + "\" (prompt, valence, arousal, seed, seconds, guidance, guidance_steps, guidance_rescale, out)");
       }
     }
     if (!has_prompt) throw Error(where + ": no \"prompt\"");

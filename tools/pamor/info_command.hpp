@@ -61,8 +61,9 @@ template <class Preset> int run_info(const Args& args) {
   std::printf("model      %s\npreset     %s\nsource     %s\nlicence    %s\n", dir.c_str(), m.preset.c_str(), m.source.c_str(),
               text_of("licence").c_str());
   if (manifest.find("attribution")) std::printf("attribution %s\n", text_of("attribution").c_str());
-  std::printf("guidance   text %.3g, valence %.3g, arousal %.3g (defaults; settable at run time)\n", m.default_guidance.text,
-              m.default_guidance.valence, m.default_guidance.arousal);
+  std::printf("guidance   text %.3g, valence %.3g, arousal %.3g, affect steps %d of %zu, rescale %.3g (defaults; settable at run time)\n",
+              double(m.default_guidance.text), double(m.default_guidance.valence), double(m.default_guidance.arousal),
+              m.default_guidance.affect_steps, model::kSampleSteps, double(m.default_guidance.rescale));
   if (m.actions.empty()) std::printf("actions    (not stated)\n");
   else std::printf("actions    %zu, with the prompts trained on (the first is the canonical one)\n", m.actions.size());
   for (const model::ModelAction& a : m.actions) {

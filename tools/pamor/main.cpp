@@ -51,7 +51,7 @@ const Command kCommands[] = {
      "  --ground             shift the clip vertically so its feet stand on z = 0: the 5th percentile over\n"
      "                       frames of the lower ankle keypoint is put at 0.036 m, its height standing flat\n"},
     {"generate", pamor::cli::cmd_generate,
-     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A] [--no-ground-correction] [--strict-prompt] | "
+     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A] [--guidance-steps K] [--guidance-rescale PHI] [--no-ground-correction] [--strict-prompt] | "
      "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N] [--no-ground-correction] [--strict-prompt]",
      "roll a model out: whole-body G1 motion for an action and an affect, with edits while it moves",
      "  --model DIR          a model folder (weights/pamor-small); every file is checked against its manifest\n"
@@ -65,6 +65,11 @@ const Command kCommands[] = {
      "                       outside [-1, 1] are clamped, as live commands are\n"
      "  --guidance T,V,A     the composer's weights of the text, valence and arousal priors, each in [0, 20]\n"
      "                       (default: the model's, 5,2,2); a prior with weight 0 is not evaluated\n"
+     "  --guidance-steps K   the valence and arousal guidance only on the first K of the 10 denoising steps,\n"
+     "                       from the noisiest, K in [1, 10] (default: the model's, 10); on the later steps\n"
+     "                       those priors are not evaluated\n"
+     "  --guidance-rescale PHI  guidance rescaling (Lin et al. 2024) of the composed x0 prediction towards the\n"
+     "                       spread of the text prior's conditional one, PHI in [0, 1] (default: the model's, 0: off)\n"
      "  --threads N          threads for the networks (default 1)\n"
      "  --tokenizer FILE     CLIP merges (default: the model folder's clip_bpe_merges.txt)\n"
      "  --no-ground-correction  write the poses as decoded: by default each frame whose lowest sole point is\n"
@@ -75,11 +80,13 @@ const Command kCommands[] = {
      "  generated (with the model's own statistics), then the time per primitive.\n"
      "  --batch JOBS.jsonl   many rollouts on one loaded model: one JSON object per line, {\"prompt\": TEXT,\n"
      "                       \"valence\": V, \"arousal\": A, \"seed\": N, \"seconds\": S, \"guidance\": [T, V, A],\n"
-     "                       \"out\": \"M.csv\"}, all but prompt optional (defaults as above; out: no CSV). The\n"
-     "                       whole file is checked first. Each job starts from the standing pose with its seed:\n"
+     "                       \"guidance_steps\": K, \"guidance_rescale\": PHI, \"out\": \"M.csv\"}, all but prompt\n"
+     "                       optional (defaults as above; out: no CSV). The whole file is checked first.\n"
+     "                       Each job starts from the standing pose with its seed:\n"
      "                       the same motion and measures as the single run with those arguments\n"
      "  --results OUT.jsonl  one line per job, in order: {\"job\", \"prompt\", \"valence\", \"arousal\", \"seed\",\n"
-     "                       \"guidance\", \"clamped\", \"ground_lift\", \"ms\": [min, median, max], \"primitives\": [{\"v\", \"a\"}]}\n"
+     "                       \"guidance\", \"guidance_steps\", \"guidance_rescale\", \"clamped\", \"ground_lift\",\n"
+     "                       \"ms\": [min, median, max], \"primitives\": [{\"v\", \"a\"}]}\n"
      "                       (measured as printed above, unrounded); written once all jobs ran\n"},
     {"info", pamor::cli::cmd_info, "pamor info --model DIR [--va-stats] [--selftest]",
      "what a model folder holds (checked against its manifest), the actions it knows, its V-A statistics, its self-test",

@@ -79,6 +79,8 @@ class DiffusionConfig:
     cosine_s: float = 0.008
     max_beta: float = 0.999
     guidance: Tuple[float, float, float] = (5.0, 2.0, 2.0)  # lambda text, valence, arousal
+    affect_steps: int = 10  # valence / arousal guidance on the first this many denoising steps (1..sample_steps)
+    rescale: float = 0.0  # guidance rescaling phi in [0, 1] (0: off); diffusion.Composer
 
 
 @dataclass

@@ -86,26 +86,47 @@ class Composer:
     Each prior runs its conditional and unconditional inputs as one batch of 2; a prior with
     lambda_i = 0 is not evaluated, except the text prior's unconditional half, which is the base
     (with lambda_text = 0 it runs at batch 1). `calls` records (prior, batch) for tests.
+
+    The guidance variants (docs/design.md, guidance variants; the C++ composer is the same formula):
+    - affect_steps K in 1..sample_steps: the valence and arousal terms apply only on the first K
+      denoising steps counted from the noisiest (respaced k = sample_steps - 1 down to
+      sample_steps - K); on the later steps their lambda is 0 and those priors are not evaluated.
+    - rescale phi in [0, 1] (Lin et al. 2024, eq. 15-16, on the x0 prediction): with z the composed
+      prediction and z_ref = z0_text^c (z0_text^u when lambda_text = 0),
+      z_rs = z * std(z_ref) / std(z) (population std over the latent; z unchanged when std(z) = 0),
+      z0_hat = phi z_rs + (1 - phi) z. phi = 0 skips it.
     """
 
-    def __init__(self, priors: Dict[str, "object"], guidance: Sequence[float] = (5.0, 2.0, 2.0)):
+    def __init__(self, priors: Dict[str, "object"], guidance: Sequence[float] = (5.0, 2.0, 2.0),
+                 affect_steps: int = 10, rescale: float = 0.0, sample_steps: int = 10):
         self.priors = priors
         self.guidance = tuple(float(g) for g in guidance)
         if len(self.guidance) != 3:
             raise ValueError("guidance needs three weights (text, valence, arousal)")
+        if isinstance(affect_steps, bool) or int(affect_steps) != affect_steps or not 1 <= affect_steps <= sample_steps:
+            raise ValueError(f"affect_steps must be a whole number in [1, {sample_steps}], got {affect_steps!r}")
+        if not 0.0 <= float(rescale) <= 1.0:
+            raise ValueError(f"rescale must be in [0, 1], got {rescale!r}")
+        self.affect_steps, self.rescale, self.sample_steps = int(affect_steps), float(rescale), int(sample_steps)
         self.calls: List[tuple] = []
         self.trace: Optional[Dict[str, Dict]] = None  # set to {} to collect per-prior traces once
 
-    def __call__(self, conds: Dict[str, "object"], step: int, history, z_t):
+    def affect_applies(self, k: Optional[int]) -> bool:
+        """Whether the valence / arousal terms apply at respaced step k (None: the noisiest)."""
+        return k is None or k >= self.sample_steps - self.affect_steps
+
+    def __call__(self, conds: Dict[str, "object"], step: int, history, z_t, k: Optional[int] = None):
         """conds: text -> [512] embedding, valence / arousal -> scalar tensors; history [H, 69]; z_t [latent].
-        Returns the composed z0_hat [latent]."""
+        step is the original step the networks see, k its respaced index (None: the noisiest, where
+        the affect terms always apply). Returns the composed z0_hat [latent]."""
         import torch
 
         dev, dtype = z_t.device, z_t.dtype
-        base = None
+        base = ref = None
         total = torch.zeros_like(z_t)
+        affect = self.affect_applies(k)
         for name, lam in zip(PRIOR_ORDER, self.guidance):
-            if lam == 0.0 and name != "text":
+            if (lam == 0.0 or not affect) and name != "text":
                 continue
             prior = self.priors[name]
             trace = None
@@ -114,7 +135,7 @@ class Composer:
             if lam == 0.0:  # text base only
                 out = prior(None, torch.tensor([step], device=dev), history[None], z_t[None], trace=trace)
                 self.calls.append((name, 1))
-                base = out[0]
+                base = ref = out[0]
                 continue
             cond = torch.as_tensor(conds[name], dtype=dtype, device=dev).reshape(1, -1).expand(2, -1)
             uncond = torch.tensor([False, True], device=dev)
@@ -125,9 +146,15 @@ class Composer:
                 trace["cond"] = cond.detach()
                 trace["output"] = out.detach()
             if name == "text":
-                base = out[1]
+                base, ref = out[1], out[0]
             total = total + lam * (out[0] - out[1])
-        return base + total
+        z = base + total
+        if self.rescale == 0.0:
+            return z
+        z_std = z.std(unbiased=False)
+        if z_std == 0:
+            return z
+        return self.rescale * (z * (ref.std(unbiased=False) / z_std)) + (1.0 - self.rescale) * z
 
 
 def sample(composer: Callable, conds, history, z_T, eps, schedule: RespacedSchedule,
@@ -145,7 +172,10 @@ def sample(composer: Callable, conds, history, z_T, eps, schedule: RespacedSched
         record["z"] = [None] * K
     z = z_T
     for k in range(K - 1, -1, -1):
-        z0_hat = composer(conds, int(schedule.timesteps[k]), history, z)
+        if isinstance(composer, Composer):  # it needs k (affect_steps); plain callables take the step alone
+            z0_hat = composer(conds, int(schedule.timesteps[k]), history, z, k=k)
+        else:
+            z0_hat = composer(conds, int(schedule.timesteps[k]), history, z)
         mean = float(schedule.coef_x0[k]) * z0_hat + float(schedule.coef_xt[k]) * z
         z = mean + float(schedule.sigma[k]) * eps[k].to(dtype=dtype, device=dev) if k > 0 else mean
         if record is not None:

@@ -77,6 +77,10 @@ def _sha256(path: str) -> str:
 def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained", extra: Dict = None) -> Dict:
     """extra: more manifest keys (e.g. licence, attribution, training) — never the ones above."""
     cfg: C.ModelConfig = bundle["config"]
+    d = cfg.diffusion
+    if int(d.affect_steps) != d.affect_steps or not 1 <= d.affect_steps <= d.sample_steps or not 0.0 <= d.rescale <= 1.0:
+        raise ValueError(f"export_model: guidance variants affect_steps {d.affect_steps!r} (1..{d.sample_steps}), "
+                         f"rescale {d.rescale!r} ([0, 1]) out of range")
     os.makedirs(out_dir, exist_ok=True)
     abar = cosine_alphas_cumprod(cfg.diffusion.steps, cfg.diffusion.cosine_s, cfg.diffusion.max_beta)
     safetensors_io.save(os.path.join(out_dir, FILES["mvae"]), _state(bundle["mvae"]), _metadata("mvae", cfg.mvae))
@@ -114,7 +118,8 @@ def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained", ext
             "prediction": "x0",
             "variance": "fixed_small",
             "guidance": {"text": cfg.diffusion.guidance[0], "valence": cfg.diffusion.guidance[1],
-                         "arousal": cfg.diffusion.guidance[2]},
+                         "arousal": cfg.diffusion.guidance[2], "affect_steps": int(cfg.diffusion.affect_steps),
+                         "rescale": float(cfg.diffusion.rescale)},
         },
         "components": files,
         "sha256": {name: _sha256(os.path.join(out_dir, name)) for name in all_files + [TOKENIZER_FILES[0]]},
@@ -183,10 +188,23 @@ def load_model(model_dir: str, device: str = "cpu", dtype: torch.dtype = torch.f
     _fill(text, tensors, path)
 
     priors = {}
+    guidance = manifest["diffusion"]["guidance"]
     diffusion_cfg = C.DiffusionConfig(
         steps=manifest["diffusion"]["steps"], sample_steps=manifest["diffusion"]["sample_steps"],
         cosine_s=manifest["diffusion"]["cosine_s"], max_beta=manifest["diffusion"]["max_beta"],
-        guidance=tuple(manifest["diffusion"]["guidance"][c] for c in C.PRIOR_CONDITIONS))
+        guidance=tuple(guidance[c] for c in C.PRIOR_CONDITIONS),
+        affect_steps=guidance.get("affect_steps", C.DiffusionConfig.affect_steps),
+        rescale=guidance.get("rescale", C.DiffusionConfig.rescale))
+    # The guidance variants are optional (absent: the defaults), and checked as the C++ loader does.
+    steps = diffusion_cfg.affect_steps
+    if isinstance(steps, bool) or not isinstance(steps, (int, float)) or steps != int(steps) \
+            or not 1 <= steps <= diffusion_cfg.sample_steps:
+        raise ValueError(f"{manifest_path}: diffusion.guidance.affect_steps must be a whole number in "
+                         f"[1, {diffusion_cfg.sample_steps}], got {steps!r}")
+    phi = diffusion_cfg.rescale
+    if isinstance(phi, bool) or not isinstance(phi, (int, float)) or not 0.0 <= phi <= 1.0:
+        raise ValueError(f"{manifest_path}: diffusion.guidance.rescale must be a number in [0, 1], got {phi!r}")
+    diffusion_cfg.affect_steps, diffusion_cfg.rescale = int(steps), float(phi)
     abar_ref = cosine_alphas_cumprod(diffusion_cfg.steps, diffusion_cfg.cosine_s, diffusion_cfg.max_beta)
     prior_cfg = None
     for cond, name in comps["priors"].items():

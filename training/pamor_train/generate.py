@@ -20,15 +20,18 @@ def rollout(
     eps: torch.Tensor,
     guidance: Sequence[float] = (5.0, 2.0, 2.0),
     record: Optional[List[Dict]] = None,
+    affect_steps: int = 10,
+    rescale: float = 0.0,
 ) -> torch.Tensor:
     """history_norm [H, 69]; conditions[p] = {'text': [512], 'valence': scalar, 'arousal': scalar};
     z_T [P, latent], eps [P, K, latent] injected noise. Returns normalised frames [P, F, 69].
-    `record`, if a list, receives per primitive {'z0_hat', 'z', 'latent', 'composer', 'calls'}."""
+    `record`, if a list, receives per primitive {'z0_hat', 'z', 'latent', 'composer', 'calls'}.
+    affect_steps and rescale are the composer's guidance variants (diffusion.Composer)."""
     frames = []
     history = history_norm
     H = history_norm.shape[0]
     for p, conds in enumerate(conditions):
-        composer = Composer(priors, guidance)
+        composer = Composer(priors, guidance, affect_steps, rescale, len(schedule.timesteps))
         composer.trace = {} if record is not None else None
         rec: Dict = {}
         latent = sample(composer, conds, history, z_T[p], eps[p], schedule, record=rec)

@@ -35,6 +35,12 @@ PRIMITIVES = (  # (prompt index, valence, arousal): conditions change between pr
     (2, 0.2, 0.0),
 )
 ALT_GUIDANCE = ((5.0, 0.0, 0.0), (0.0, 0.0, 2.0))  # affect priors skipped; text base at batch 1
+# The composer's guidance variants (diffusion.Composer): (weights, affect_steps, rescale). Affect
+# terms on the first 3 steps only; rescaling alone; both, with the unconditional text base as the
+# rescaling reference (lambda_text = 0); the extremes (1 step, phi = 1).
+VARIANT_GUIDANCE = (((5.0, 2.0, 2.0), 3, 0.0), ((5.0, 2.0, 2.0), 10, 0.7), ((0.0, 2.0, 2.0), 4, 0.5),
+                    ((3.0, 2.0, 2.5), 1, 1.0))
+VARIANT_PRIMITIVES = 2
 
 
 def standing_history(mvae, history: int = 2) -> torch.Tensor:
@@ -157,6 +163,30 @@ def make_golden(bundle, seed: int = 1234) -> Dict[str, np.ndarray]:
         out[f"alt{j}.z0_hat"] = _np(torch.stack(rec[0]["z0_hat"]))[None]
         out[f"alt{j}.latent"] = _np(rec[0]["latent"])[None]
         out[f"alt{j}.frames_norm"] = _np(fr)
+
+    # The first two primitives under each guidance variant, same noise (variant{j}.*); calls[p, k]
+    # is 1 where the valence prior ran at step k of primitive p.
+    P2 = VARIANT_PRIMITIVES
+    for j, (lam, steps, phi) in enumerate(VARIANT_GUIDANCE):
+        rec = []
+        fr = rollout(mvae, priors, sched, history0, conditions[:P2], z_T[:P2], eps[:P2], lam, rec,
+                     affect_steps=steps, rescale=phi)
+        out[f"variant{j}.guidance"] = np.array(lam, dtype=np.float64)
+        out[f"variant{j}.affect_steps"] = np.array([steps], dtype=np.int64)
+        out[f"variant{j}.rescale"] = np.array([phi], dtype=np.float64)
+        out[f"variant{j}.z0_hat"] = _np(torch.stack([torch.stack(r["z0_hat"]) for r in rec]))
+        out[f"variant{j}.latent"] = _np(torch.stack([r["latent"] for r in rec]))
+        out[f"variant{j}.frames_norm"] = _np(fr)
+        out[f"variant{j}.valence_calls"] = np.array([[0] * K for _ in rec], dtype=np.int64)
+        for p, r in enumerate(rec):
+            names = [name for name, _ in r["calls"]]
+            # The calls of one step start with the text prior; k runs 9 .. 0.
+            k = K
+            for name in names:
+                if name == "text":
+                    k -= 1
+                elif name == "valence":
+                    out[f"variant{j}.valence_calls"][p, k] = 1
     return out
 
 

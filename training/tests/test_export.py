@@ -83,6 +83,47 @@ class ExportTest(unittest.TestCase):
                 self.assertTrue(torch.equal(sa[k], sb[k]), k)
         self.assertEqual(loaded["config"].diffusion.guidance, (5.0, 2.0, 2.0))
 
+    def test_guidance_variants_in_the_manifest(self):
+        import copy
+        import dataclasses
+        import shutil
+        # Written always (defaults here), read back; absent (older folders): the defaults.
+        m = json.loads(Path(self.dir, "manifest.json").read_text())
+        self.assertEqual(m["diffusion"]["guidance"], {"text": 5.0, "valence": 2.0, "arousal": 2.0,
+                                                      "affect_steps": 10, "rescale": 0.0})
+        d = self.bundle["config"].diffusion
+        self.assertEqual((load_model(self.dir)["config"].diffusion.affect_steps, d.affect_steps, d.rescale), (10, 10, 0.0))
+        folder = os.path.join(self.tmp.name, "variants")
+        bundle = copy.copy(self.bundle)
+        bundle["config"] = dataclasses.replace(self.bundle["config"],
+                                               diffusion=dataclasses.replace(d, affect_steps=4, rescale=0.7))
+        export_model(bundle, folder)
+        loaded = load_model(folder)["config"].diffusion
+        self.assertEqual((loaded.affect_steps, loaded.rescale, loaded.guidance), (4, 0.7, (5.0, 2.0, 2.0)))
+        path = os.path.join(folder, "manifest.json")
+        m = json.loads(Path(path).read_text())
+        for key in ("affect_steps", "rescale"):
+            m["diffusion"]["guidance"].pop(key)
+        Path(path).write_text(json.dumps(m))
+        loaded = load_model(folder)["config"].diffusion
+        self.assertEqual((loaded.affect_steps, loaded.rescale), (10, 0.0))
+        for key, value in (("affect_steps", 0), ("affect_steps", 11), ("affect_steps", 2.5), ("affect_steps", "3"),
+                           ("rescale", -0.1), ("rescale", 1.5), ("rescale", True)):
+            bad = copy.deepcopy(m)
+            bad["diffusion"]["guidance"][key] = value
+            Path(path).write_text(json.dumps(bad))
+            with self.assertRaisesRegex(ValueError, f"manifest.json: diffusion.guidance.{key} must be"):
+                load_model(folder)
+        shutil.rmtree(folder)
+
+    def test_config_json_round_trip(self):
+        from pamor_train import config as C
+        cfg = C.DiffusionConfig(affect_steps=3, rescale=0.25)
+        self.assertEqual(C.from_json(C.DiffusionConfig, C.to_json(cfg)), cfg)
+        # A config written before the variants existed reads with the defaults.
+        old = {k: v for k, v in json.loads(C.to_json(C.DiffusionConfig())).items() if k not in ("affect_steps", "rescale")}
+        self.assertEqual(C.from_json(C.DiffusionConfig, json.dumps(old)), C.DiffusionConfig())
+
     def test_errors_name_the_file(self):
         bad = os.path.join(self.tmp.name, "bad")
         export_model(self.bundle, bad)

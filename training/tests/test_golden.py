@@ -69,6 +69,14 @@ class GoldenTest(unittest.TestCase):
         self.assertTrue(np.allclose(g["alt0.z0_hat"][0, 9], out["text"][1] + 5 * (out["text"][0] - out["text"][1]), atol=1e-12))
         # alt1 = (0, 0, 2): text base unconditional only.
         self.assertTrue(np.allclose(g["alt1.z0_hat"][0, 9], out["text"][1] + 2 * (out["arousal"][0] - out["arousal"][1]), atol=1e-12))
+        # variant0 = (5, 2, 2) with the affect terms on the first 3 steps: its first step is the
+        # rollout's; the valence prior ran on k = 9, 8, 7 only.
+        self.assertEqual((g["variant0.affect_steps"].tolist(), g["variant0.rescale"].tolist()), ([3], [0.0]))
+        self.assertTrue(np.array_equal(g["variant0.z0_hat"][0, 9], g["rollout.z0_hat"][0, 9]))
+        self.assertEqual(g["variant0.valence_calls"].tolist(), [[0] * 7 + [1] * 3] * 2)
+        # variant1 = (5, 2, 2) rescaled by phi = 0.7 towards the text prior's conditional spread.
+        z, ref = g["rollout.z0_hat"][0, 9], out["text"][0]
+        self.assertTrue(np.allclose(g["variant1.z0_hat"][0, 9], 0.7 * z * ref.std() / z.std() + 0.3 * z, rtol=0, atol=1e-12))
         # The decoder trace is primitive 0's decode.
         self.assertTrue(np.allclose(g["mvae.decoder.output"][0], g["rollout.frames_norm"][0], atol=1e-12))
 

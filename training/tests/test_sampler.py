@@ -64,6 +64,64 @@ class ComposerTest(unittest.TestCase):
         self.assertEqual(batches, {"text": [1], "valence": [], "arousal": []})
 
 
+class GuidanceVariantsTest(unittest.TestCase):
+    """affect_steps and rescale (diffusion.Composer; the C++ composer is tested against these)."""
+
+    def test_affect_terms_on_the_first_steps_only(self):
+        priors = stubs()
+        composer = Composer(priors, (5, 2, 2), affect_steps=3)
+        values = {}
+        for k in range(9, -1, -1):
+            values[k] = composer(CONDS, 11 * k, torch.zeros(2, 69), torch.zeros(128), k=k)[0].item()
+        self.assertEqual({k: v for k, v in values.items() if k >= 7}, {9: 9.0, 8: 9.0, 7: 9.0})
+        self.assertEqual({v for k, v in values.items() if k < 7}, {11.0})  # lambda_v = lambda_a = 0
+        self.assertEqual(priors["valence"].batches, [2, 2, 2])
+        self.assertEqual(priors["arousal"].batches, [2, 2, 2])
+        self.assertEqual(priors["text"].batches, [2] * 10)
+        # k omitted: the noisiest step, where the affect terms always apply.
+        self.assertEqual(Composer(stubs(), (5, 2, 2), affect_steps=1)(CONDS, 99, torch.zeros(2, 69), torch.zeros(128))[0].item(), 9.0)
+
+    def test_sampler_passes_k(self):
+        priors = stubs()
+        composer = Composer(priors, (5, 2, 0), affect_steps=4)
+        sample(composer, CONDS, torch.zeros(2, 69), torch.zeros(128), torch.zeros(10, 128), default_schedule())
+        self.assertEqual([name for name, _ in composer.calls].count("valence"), 4)
+        self.assertEqual(composer.calls[:2], [("text", 2), ("valence", 2)])
+        self.assertEqual(composer.calls[-1], ("text", 2))
+
+    def test_rescale(self):
+        class Ramp(torch.nn.Module):  # a conditional and an unconditional row of different spread
+            def __init__(self, c, u):
+                super().__init__()
+                self.c, self.u = c, u
+
+            def forward(self, cond, step, history, z_t, uncond=None, trace=None):
+                if cond is None:
+                    return self.u[None].expand(z_t.shape[0], -1)
+                return torch.stack([self.u if uncond[i] else self.c for i in range(z_t.shape[0])])
+
+        gen = torch.Generator().manual_seed(0)
+        r = lambda: torch.randn(128, generator=gen, dtype=torch.float64)
+        priors = {"text": Ramp(r(), r()), "valence": Ramp(r(), r()), "arousal": Ramp(r(), r())}
+        args = (CONDS, 99, torch.zeros(2, 69), torch.zeros(128, dtype=torch.float64))
+        for lam in ((5, 2, 2), (0, 2, 2)):
+            plain = Composer(priors, lam)(*args)
+            ref = priors["text"].c if lam[0] else priors["text"].u
+            self.assertTrue(torch.equal(Composer(priors, lam, rescale=0.0)(*args), plain))
+            full = Composer(priors, lam, rescale=1.0)(*args)
+            self.assertAlmostEqual(full.std(unbiased=False).item(), ref.std(unbiased=False).item(), places=12)
+            self.assertTrue(torch.allclose(full / plain, (full / plain)[0].expand(128)))  # a scaling of z
+            half = Composer(priors, lam, rescale=0.5)(*args)
+            self.assertTrue(torch.allclose(half, 0.5 * full + 0.5 * plain, rtol=0, atol=1e-12))
+        # A constant prediction (std 0) is left as it is.
+        self.assertEqual(Composer(stubs(), (5, 2, 2), rescale=1.0)(*args[:3], torch.zeros(128))[0].item(), 9.0)
+
+    def test_bad_variants_are_refused(self):
+        for kw in ({"affect_steps": 0}, {"affect_steps": 11}, {"affect_steps": 2.5}, {"rescale": -0.1}, {"rescale": 1.5}):
+            with self.assertRaises(ValueError, msg=kw):
+                Composer(stubs(), (5, 2, 2), **kw)
+
+
 class SamplerTest(unittest.TestCase):
     def test_constant_prediction_is_returned_and_eps0_unused(self):
         s = default_schedule()

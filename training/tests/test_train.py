@@ -129,7 +129,8 @@ class TrainTest(unittest.TestCase):
         for k, v in bundle["mvae"].state_dict().items():
             if not k.startswith("va."):
                 self.assertTrue(torch.equal(v, b2["mvae"].state_dict()[k]), k)
-        self.assertEqual(b2["manifest"]["diffusion"]["guidance"], {"text": 4.0, "valence": 6.0, "arousal": 7.0})
+        self.assertEqual(b2["manifest"]["diffusion"]["guidance"], {"text": 4.0, "valence": 6.0, "arousal": 7.0,
+                                                                   "affect_steps": 10, "rescale": 0.0})
         self.assertTrue(b2["manifest"]["training"]["init_priors"])
         moved = any(not torch.equal(v, b2["priors"]["valence"].state_dict()[k]) for k, v in bundle["priors"]["valence"].state_dict().items())
         self.assertTrue(moved)

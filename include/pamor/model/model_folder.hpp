@@ -5,6 +5,7 @@
 #pragma once
 
 #include <array>
+#include <cmath>
 #include <memory>
 #include <optional>
 #include <string>
@@ -81,8 +82,19 @@ struct ModelFolder {
     f.source = m.find("source") && m.at("source").is_string() ? m.at("source").as_string() : "";
     f.context = std::size_t(number_in(tok, "context", 1, 1024, manifest_path));
     const auto& g = diff.at("guidance");
-    f.default_guidance = {float(number_in(g, "text", 0, 100, manifest_path)), float(number_in(g, "valence", 0, 100, manifest_path)),
-                          float(number_in(g, "arousal", 0, 100, manifest_path))};
+    f.default_guidance.text = float(number_in(g, "text", 0, 100, manifest_path));
+    f.default_guidance.valence = float(number_in(g, "valence", 0, 100, manifest_path));
+    f.default_guidance.arousal = float(number_in(g, "arousal", 0, 100, manifest_path));
+    // The composer's variants (diffusion/composer.hpp) are optional: absent, the defaults.
+    if (const json::Value* v = g.find("affect_steps")) {
+      if (!v->is_number() || v->as_number() != std::floor(v->as_number()) || !(v->as_number() >= 1 && v->as_number() <= double(kSampleSteps)))
+        throw fail("diffusion.guidance.affect_steps must be a whole number in [1, " + std::to_string(kSampleSteps) + "]");
+      f.default_guidance.affect_steps = int(v->as_number());
+    }
+    if (const json::Value* v = g.find("rescale")) {
+      if (!v->is_number() || !(v->as_number() >= 0 && v->as_number() <= 1)) throw fail("diffusion.guidance.rescale must be a number in [0, 1]");
+      f.default_guidance.rescale = float(v->as_number());
+    }
 
     const json::Value* digests = m.find("sha256");
     auto load = [&](const json::Value& name_value, const std::string& what) {

@@ -89,6 +89,7 @@ SelftestResult run_selftest(Generator<Preset>& gen, const std::string& path, dou
   const double* eps = g.tensor<double>("rollout.eps", {P, K, kLatentDim});
 
   const diffusion::Guidance saved = gen.guidance();
+  // The weights only: the stored rollout is the plain formula (affect_steps 10, rescale 0).
   if (!gen.set_guidance({float(guidance[0]), float(guidance[1]), float(guidance[2])})) throw Error(path + ": bad rollout.guidance");
   const FeatureNormalizer norm(gen.model_folder().mvae);
   FeatureFrame<float> h[kHistoryFrames];
