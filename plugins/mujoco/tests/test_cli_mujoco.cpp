@@ -204,6 +204,43 @@ TEST(CliRender, ContactSheetOfTheRequestedSize) {
   EXPECT_NE(img.pixel(48, 60)[0] + img.pixel(48, 60)[1] + img.pixel(48, 60)[2], 3 * 255);
 }
 
+TEST(CliRender, SeveralClipsAreOneRowEach) {
+  TempDir dir;
+  // A second clip: the first with every joint moved, so its tiles must differ from the first's.
+  pamor::Motion m = pamor::read_motion_csv(kClip, 60.0);
+  for (auto& f : m.frames) f.q[18] = f.q[25] = 1.2;  // both elbows bent
+  const std::string bent = dir.file("bent.csv");
+  pamor::write_motion_csv(bent, m);
+  const std::string out = dir.file("rows.png");
+  Result r = pamor_cli("render --in " + kClip + "," + bent + "," + kClip + " --fps 60 --out " + out +
+                       " --frames 3 --size 80x100 --title 'as recorded|elbows bent|again'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  const pamor::mujoco::Image img = pamor::mujoco::read_png(out);
+  ASSERT_EQ(img.width, 3 * 80);
+  ASSERT_EQ(img.height, 3 * 100);
+  std::size_t same_1_3 = 0, diff_1_2 = 0;
+  for (int y = 0; y < 100; ++y)
+    for (int x = 0; x < img.width; ++x) {
+      int d12 = 0, d13 = 0;
+      for (int c = 0; c < 3; ++c) {
+        d12 += std::abs(int(img.pixel(x, y)[c]) - int(img.pixel(x, y + 100)[c]));
+        d13 += std::abs(int(img.pixel(x, y)[c]) - int(img.pixel(x, y + 200)[c]));
+      }
+      diff_1_2 += d12 > 30;
+      same_1_3 += d13 == 0;
+    }
+  // Rows 1 and 3 show the same clip (titles differ, so not every pixel), row 2 another one.
+  EXPECT_GT(same_1_3, std::size_t(0.9 * 100 * img.width));
+  EXPECT_GT(diff_1_2, std::size_t(200));
+  // Bad combinations are usage errors, and nothing is written.
+  const std::string bad = dir.file("bad.png");
+  EXPECT_EQ(pamor_cli("render --in " + kClip + "," + bent + " --fps 60 --out " + bad + " --frames 3 --cols 2").status, 2);
+  EXPECT_EQ(pamor_cli("render --in " + kClip + "," + bent + " --fps 60 --out " + bad + " --frames 3 --title 'a|b|c'").status, 2);
+  EXPECT_EQ(pamor_cli("render --in " + kClip + ", --fps 60 --out " + bad + " --frames 3").status, 2);
+  EXPECT_EQ(pamor_cli("render --in " + kClip + "," + dir.file("missing.csv") + " --fps 60 --out " + bad).status, 1);
+  EXPECT_FALSE(exists(bad));
+}
+
 // Pixels of two same-sized images that differ clearly, split at the middle column.
 std::pair<std::size_t, std::size_t> changed_left_right(const pamor::mujoco::Image& a, const pamor::mujoco::Image& b) {
   std::size_t left = 0, right = 0;
