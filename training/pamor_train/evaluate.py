@@ -20,7 +20,8 @@ docs/results.md. Not a test: it measures and reports, whatever the numbers are.
 
 --guidance T,V,A is passed to every rollout (default: the model's own weights).
 
-Writes OUT/results.json, OUT/results.md (the tables), OUT/affect_control.png."""
+Writes OUT/results.json, OUT/results.md (the tables), OUT/affect_control.png (pooled) and
+OUT/affect_per_prompt.png (the commanded-to-measured plane of every prompt)."""
 import argparse
 import concurrent.futures as cf
 import json
@@ -117,28 +118,23 @@ def canonical_prompts(corpus_dir: str, split: str = "held_out") -> List[str]:
     return [actions[a]["prompts"][0] for a in present]
 
 
-def affect_grid(a, prompts, tmp) -> dict:
-    levels = np.linspace(-0.8, 0.8, a.grid)
-    jobs = [{"prompt": p, "valence": float(v), "arousal": float(ar), "seed": s, "seconds": a.seconds}
-            for p in prompts for v in levels for ar in levels for s in range(1, a.seeds + 1)]
-    if a.guidance:
-        for j in jobs:
-            j["guidance"] = a.guidance
-    # --jobs processes, each a contiguous chunk of the jobs, so the results stay in job order.
+def run_jobs(a, jobs, tmp, tag: str):
+    """Runs rollout jobs through `pamor generate --batch` in --jobs processes, each a contiguous
+    chunk, so the results stay in job order."""
     bounds = np.linspace(0, len(jobs), max(1, min(a.jobs, len(jobs))) + 1).astype(int)
 
     def chunk(c):
-        return run_batch(a.pamor, a.model, jobs[bounds[c]:bounds[c + 1]], os.path.join(tmp, f"grid{c}.jsonl"),
-                         os.path.join(tmp, f"grid{c}.results.jsonl"))
+        return run_batch(a.pamor, a.model, jobs[bounds[c]:bounds[c + 1]], os.path.join(tmp, f"{tag}{c}.jsonl"),
+                         os.path.join(tmp, f"{tag}{c}.results.jsonl"))
 
     with cf.ThreadPoolExecutor(len(bounds) - 1) as ex:
-        measured = [r for rs in ex.map(chunk, range(len(bounds) - 1)) for r in rs]
-    print(f"[evaluate] affect grid {len(jobs)}/{len(jobs)}", file=sys.stderr, flush=True)
-    results = []
-    for j, m in zip(jobs, measured):
-        kept = m["primitives"][a.skip:]
-        results.append({"prompt": j["prompt"], "v_cmd": j["valence"], "a_cmd": j["arousal"], "seed": j["seed"],
-                        "v": float(np.mean([p["v"] for p in kept])), "a": float(np.mean([p["a"] for p in kept]))})
+        return [r for rs in ex.map(chunk, range(len(bounds) - 1)) for r in rs]
+
+
+def affect_summary(results: List[dict], prompts: List[str]) -> dict:
+    """results: {"prompt", "v_cmd", "a_cmd", "v", "a"} per rollout -> pooled, within-prompt and
+    per-prompt rank correlations, slopes, cross-axis correlations and spans (the measured mean at
+    the highest commanded level minus that at the lowest)."""
     vc, ac = np.array([r["v_cmd"] for r in results]), np.array([r["a_cmd"] for r in results])
     vm, am = np.array([r["v"] for r in results]), np.array([r["a"] for r in results])
     # Within-prompt: each prompt's mean measured value removed (the action's own posture and energy).
@@ -147,20 +143,49 @@ def affect_grid(a, prompts, tmp) -> dict:
     for i in range(len(prompts)):
         vw[pid == i] -= vm[pid == i].mean()
         aw[pid == i] -= am[pid == i].mean()
+
+    def span(cmd, meas):
+        return float(meas[np.isclose(cmd, cmd.max())].mean() - meas[np.isclose(cmd, cmd.min())].mean())
+
     per_prompt = []
     for i, p in enumerate(prompts):
         s = pid == i
+        if not s.any():
+            continue
         per_prompt.append({"prompt": p, "valence_rho": spearman(vc[s], vm[s]), "valence_slope": slope(vc[s], vm[s]),
                            "arousal_rho": spearman(ac[s], am[s]), "arousal_slope": slope(ac[s], am[s]),
-                           "valence_mean": float(vm[s].mean()), "arousal_mean": float(am[s].mean())})
-    summary = {
+                           "valence_mean": float(vm[s].mean()), "arousal_mean": float(am[s].mean()),
+                           "valence_span": span(vc[s], vm[s]), "arousal_span": span(ac[s], am[s]),
+                           "cross_vcmd_arousal_rho": spearman(vc[s], am[s]), "cross_acmd_valence_rho": spearman(ac[s], vm[s])})
+    worst = {k: float(np.nanmin([p[k] for p in per_prompt])) for k in ("valence_rho", "arousal_rho", "valence_span", "arousal_span")}
+    return {
         "pooled": {"valence_rho": spearman(vc, vm), "valence_slope": slope(vc, vm),
                    "arousal_rho": spearman(ac, am), "arousal_slope": slope(ac, am),
                    "cross_vcmd_arousal_rho": spearman(vc, am), "cross_acmd_valence_rho": spearman(ac, vm)},
         "within_prompt": {"valence_rho": spearman(vc, vw), "valence_slope": slope(vc, vw),
                           "arousal_rho": spearman(ac, aw), "arousal_slope": slope(ac, aw),
                           "cross_vcmd_arousal_rho": spearman(vc, aw), "cross_acmd_valence_rho": spearman(ac, vw)},
+        "worst_prompt": worst,
+        "per_prompt": per_prompt,
     }
+
+
+def affect_grid(a, prompts, tmp) -> dict:
+    levels = np.linspace(-0.8, 0.8, a.grid)
+    jobs = [{"prompt": p, "valence": float(v), "arousal": float(ar), "seed": s, "seconds": a.seconds}
+            for p in prompts for v in levels for ar in levels for s in range(1, a.seeds + 1)]
+    if a.guidance:
+        for j in jobs:
+            j["guidance"] = a.guidance
+    measured = run_jobs(a, jobs, tmp, "grid")
+    print(f"[evaluate] affect grid {len(jobs)}/{len(jobs)}", file=sys.stderr, flush=True)
+    results = []
+    for j, m in zip(jobs, measured):
+        kept = m["primitives"][a.skip:]
+        results.append({"prompt": j["prompt"], "v_cmd": j["valence"], "a_cmd": j["arousal"], "seed": j["seed"],
+                        "v": float(np.mean([p["v"] for p in kept])), "a": float(np.mean([p["a"] for p in kept]))})
+    summary = affect_summary(results, prompts)
+    per_prompt = summary.pop("per_prompt")
     return {"levels": levels.tolist(), "rollouts": results, "summary": summary, "per_prompt": per_prompt}
 
 
@@ -285,6 +310,38 @@ def plot(grid: dict, path: str) -> None:
     plt.close(fig)
 
 
+def plot_per_prompt(grid: dict, path: str) -> None:
+    """One panel per prompt: the commanded (valence, arousal) grid and, for each point, the measured
+    mean over seeds, joined by an arrow (a perfect model draws dots only)."""
+    import matplotlib
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+    R = grid["rollouts"]
+    lv = np.array(grid["levels"])
+    prompts = [p["prompt"] for p in grid["per_prompt"]]
+    cols = 6
+    rows = (len(prompts) + cols - 1) // cols
+    fig, axes = plt.subplots(rows, cols, figsize=(2.4 * cols, 2.5 * rows), squeeze=False)
+    V, A = np.meshgrid(lv, lv)
+    for k, (p, pp) in enumerate(zip(prompts, grid["per_prompt"])):
+        ax = axes[k // cols][k % cols]
+        mine = [r for r in R if r["prompt"] == p]
+        vm = np.array([[np.mean([r["v"] for r in mine if np.isclose(r["v_cmd"], v) and np.isclose(r["a_cmd"], a)]) for v in lv] for a in lv])
+        am = np.array([[np.mean([r["a"] for r in mine if np.isclose(r["v_cmd"], v) and np.isclose(r["a_cmd"], a)]) for v in lv] for a in lv])
+        ax.scatter(V, A, s=4, color="k")
+        ax.quiver(V, A, vm - V, am - A, angles="xy", scale_units="xy", scale=1, width=0.006, color="tab:red", alpha=0.6)
+        ax.scatter(vm, am, s=5, color="tab:red")
+        ax.set_xlim(-1.05, 1.05), ax.set_ylim(-1.05, 1.05), ax.set_aspect("equal")
+        ax.set_title(f"{p}\nV rho {pp['valence_rho']:+.2f}, A rho {pp['arousal_rho']:+.2f}", fontsize=7)
+        ax.tick_params(labelsize=6)
+    for k in range(len(prompts), rows * cols):
+        axes[k // cols][k % cols].axis("off")
+    fig.suptitle("Commanded (black) -> measured (red, mean over seeds), per prompt; x valence, y arousal", fontsize=10)
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
 def fmt(x: float) -> str:
     return "nan" if x is None or (isinstance(x, float) and math.isnan(x)) else f"{x:+.2f}"
 
@@ -301,11 +358,14 @@ def markdown(res: dict) -> str:
         s = g["summary"][k]
         out.append(f"| {name} | {fmt(s['valence_rho'])} | {fmt(s['valence_slope'])} | {fmt(s['arousal_rho'])} | "
                    f"{fmt(s['arousal_slope'])} | {fmt(s['cross_vcmd_arousal_rho'])} | {fmt(s['cross_acmd_valence_rho'])} |")
-    out.append("| target (issue 5) | >= 0.90 | 0.8 .. 1.2 | >= 0.90 | 0.8 .. 1.2 | \\|rho\\| <= 0.1 | \\|rho\\| <= 0.1 |")
-    out += ["", "Per prompt:", "", "| prompt | mean V | V rho | V slope | mean A | A rho | A slope |", "|---|---|---|---|---|---|---|"]
+    out.append("| target | >= 0.90 | 0.8 .. 1.2 | >= 0.90 | 0.8 .. 1.2 | \\|rho\\| <= 0.1 | \\|rho\\| <= 0.1 |")
+    out += ["", "Per prompt (span: measured mean at commanded +0.8 minus at -0.8; target within every prompt: "
+            "rho >= 0.8 and span >= 0.8 on each axis):", "",
+            "| prompt | mean V | V rho | V slope | V span | mean A | A rho | A slope | A span |", "|---|---|---|---|---|---|---|---|---|"]
     for p in g["per_prompt"]:
         out.append(f"| {p['prompt']} | {fmt(p['valence_mean'])} | {fmt(p['valence_rho'])} | {fmt(p['valence_slope'])} | "
-                   f"{fmt(p['arousal_mean'])} | {fmt(p['arousal_rho'])} | {fmt(p['arousal_slope'])} |")
+                   f"{fmt(p.get('valence_span'))} | {fmt(p['arousal_mean'])} | {fmt(p['arousal_rho'])} | "
+                   f"{fmt(p['arousal_slope'])} | {fmt(p.get('arousal_span'))} |")
     out += ["", "### 60 s rollouts with edits", "",
             "| seed | finite | clamped joint values | root z (m) | lowest sole z (m) | contact | slide mean / p95 (m/s) | jerk median / p95 / max (rad/s^3) |",
             "|---|---|---|---|---|---|---|---|"]
@@ -378,6 +438,7 @@ def main(argv=None) -> int:
         json.dump(res, f, indent=1)
     os.replace(tmp_json, os.path.join(a.out, "results.json"))
     plot(res["affect"], os.path.join(a.out, "affect_control.png"))
+    plot_per_prompt(res["affect"], os.path.join(a.out, "affect_per_prompt.png"))
     md = markdown(res)
     with open(os.path.join(a.out, "results.md"), "w", encoding="utf-8") as f:
         f.write(md)

@@ -122,8 +122,11 @@ def main(argv=None) -> int:
                           "corpus_built": corpus.manifest.get("built")},
              "actions": [{"name": x["name"], "prompts": x["prompts"]} for x in corpus.manifest["actions"]]}
     if "guidance" in tc:
+        # The composer's defaults the model ships with (docs/results.md: how they were chosen).
         g = tc["guidance"]
         cfg.diffusion.guidance = (float(g["text"]), float(g["valence"]), float(g["arousal"]))
+        cfg.diffusion.affect_steps = int(g.get("affect_steps", cfg.diffusion.affect_steps))
+        cfg.diffusion.rescale = float(g.get("rescale", cfg.diffusion.rescale))
     export_model(bundle, out, source=f"trained ({os.path.basename(a.config)})", extra=extra)
     timings["total"] = time.time() - t0
     # One entry per invocation (a resumed or re-exported run appends), seconds per stage.
