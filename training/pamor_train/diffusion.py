@@ -87,7 +87,7 @@ class Composer:
     lambda_i = 0 is not evaluated, except the text prior's unconditional half, which is the base
     (with lambda_text = 0 it runs at batch 1). `calls` records (prior, batch) for tests.
 
-    The guidance variants (docs/design.md, guidance variants; the C++ composer is the same formula):
+    The guidance variants (docs/weights-format.md, manifest.json; the C++ composer is the same formula):
     - affect_steps K in 1..sample_steps: the valence and arousal terms apply only on the first K
       denoising steps counted from the noisiest (respaced k = sample_steps - 1 down to
       sample_steps - K); on the later steps their lambda is 0 and those priors are not evaluated.

@@ -3,7 +3,7 @@
 // Each prior runs its conditional and unconditional halves as one batch of 2. A prior whose λ is 0
 // (or that the model does not have) is not evaluated; the text prior's unconditional half is the
 // base and always runs (at batch 1 when λ_text = 0).
-// Two variants, selectable at run time (docs/design.md, guidance variants); their defaults leave
+// Two variants, selectable at run time (docs/weights-format.md, manifest.json); their defaults leave
 // the result bit-identical to the plain formula:
 // - affect_steps K: the valence and arousal terms apply only on the first K denoising steps, counted
 //   from the noisiest (respaced k = 9 down to k = 10 − K); on the later steps their λ is 0 and those

@@ -3,7 +3,7 @@
 
 Runs the stages in order, each resumable from its checkpoint in RUN (re-run the same command after
 an interruption): the MVAE, then the text encoder, then the text, valence and arousal priors; then
-exports the model folder (docs/design.md, weights) to --export (default RUN/model).
+exports the model folder (docs/weights-format.md) to --export (default RUN/model).
 
 --from-model DIR takes the MVAE and the text encoder of an existing model folder (frozen, as they
 would be after their own stages) and trains only the priors; --init-priors also starts each prior

@@ -1,5 +1,5 @@
-"""Stage 2: one prior (text, valence or arousal), trained on its own (docs/design.md, networks and
-diffusion) on latents of the frozen MVAE: x0-prediction at a uniformly drawn step of the cosine
+"""Stage 2: one prior (text, valence or arousal), trained on its own (docs/training.md,
+stages) on latents of the frozen MVAE: x0-prediction at a uniformly drawn step of the cosine
 schedule, the condition replaced by the null token with probability 0.1, Huber loss on z0 plus the
 reconstruction, forward-kinematic, temporal and floor terms on the motion the frozen decoder makes
 of the prediction (on every k-th sample of the batch, k = batch / decode_batch, to keep two-core
