@@ -18,6 +18,11 @@
 // emitted pose is raised so that no sole point is below z = 0 (kinematics/ground_contact.hpp); the
 // decoder's feature frames and the history fed back to the model are not touched, so the model
 // rolls out exactly as without it, and only Primitive::frames differ.
+// Boundary blend (on by default over 3 frames, Options::boundary_blend_frames /
+// set_boundary_blend_frames(); 0 turns it off): the first frames of each primitive are blended into
+// the velocity of the frames before it (motion/boundary_blend.hpp), so that boundaries carry no
+// jerk spike; like the ground correction it changes the emitted poses only. Order per frame:
+// decode, blend, clamp to the joint limits, lift onto the floor.
 #pragma once
 
 #include <array>
@@ -31,6 +36,7 @@
 #include "pamor/diffusion/composer.hpp"
 #include "pamor/kinematics/forward_kinematics.hpp"
 #include "pamor/kinematics/ground_contact.hpp"
+#include "pamor/motion/boundary_blend.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/model/mvae.hpp"
 #include "pamor/model/prompt_vocabulary.hpp"
@@ -54,6 +60,7 @@ struct Primitive {
   std::array<FeatureFrame<float>, model::kFutureFrames> features{};    ///< as decoded, before clamping
   std::uint32_t clamped_joints = 0;   ///< how many joint values were outside their limits and clamped
   float ground_lift = 0.0f;           ///< the largest lift of a frame onto the floor (m; 0 with the correction off)
+  float boundary_offset = 0.0f;       ///< the largest joint offset the boundary blend added to frame 0 (rad)
   float valence = 0.0f, arousal = 0.0f;  ///< the commanded values it was generated with
 };
 
@@ -71,6 +78,9 @@ template <class Preset> class Generator {
     std::size_t threads = 1;
     /// Raise each emitted pose so that no sole point is below the floor (z = 0).
     bool ground_correction = true;
+    /// Frames at the start of each primitive blended into the previous motion's velocity (0: off;
+    /// at most 8).
+    std::size_t boundary_blend_frames = 3;
     /// Refuse prompts with words outside the model's vocabulary (check_prompt()): encode_prompt()
     /// and set_prompt() throw pamor::Error naming them. Off: they are encoded all the same (through
     /// the shared row), and the caller may warn with check_prompt().
@@ -140,6 +150,10 @@ template <class Preset> class Generator {
   void set_ground_correction(bool on) noexcept { ground_correction_ = on; }
   bool ground_correction() const noexcept { return ground_correction_; }
 
+  /// Frames blended at the start of each primitive (0: off), clamped to [0, 8].
+  void set_boundary_blend_frames(std::size_t n) noexcept { blend_frames_ = std::min<std::size_t>(n, model::kFutureFrames); }
+  std::size_t boundary_blend_frames() const noexcept { return blend_frames_; }
+
   /// Starts a rollout: the history is the robot standing still at `start`, and the heading
   /// integration continues from its position and yaw.
   void reset(const RobotPose<float>& start) noexcept {
@@ -152,6 +166,9 @@ template <class Preset> class Generator {
     const YawPitchRoll<float> e = yaw_pitch_roll<float>(pose.root_rot.toRotationMatrix());
     heading_ = {pose.root_pos.x(), pose.root_pos.y(), e.yaw};
     next_index_ = 0;
+    // Standing still: the first primitive blends out of rest at the start pose.
+    emitted_[0] = emitted_[1] = pose;
+    have_emitted_ = true;
   }
 
   /// Continues from two known feature frames (denormalised, e.g. the last two of a recorded clip),
@@ -161,6 +178,7 @@ template <class Preset> class Generator {
     normalizer_.normalize(h2.data(), history_.data() + model::kFeatures);
     heading_ = heading;
     next_index_ = 0;
+    have_emitted_ = false;  // no emitted poses to blend from: the first primitive is as decoded
   }
 
   /// Generates the next primitive. Real-time: no allocation, no locks, no exceptions.
@@ -191,9 +209,14 @@ template <class Preset> class Generator {
     out.arousal = arousal_;
     out.clamped_joints = 0;
     out.ground_lift = 0.0f;
+    out.boundary_offset = 0.0f;
     for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
       normalizer_.denormalize(frames + r * model::kFeatures, out.features[r].data());
       decode_feature_frame(out.features[r], heading_, out.frames[r]);
+    }
+    if (have_emitted_ && blend_frames_ > 0)
+      out.boundary_offset = blend_primitive_start(emitted_[0], emitted_[1], out.frames.data(), model::kFutureFrames, blend_frames_);
+    for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
       for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
         const float lo = float(g1::kJoints[j].lower), hi = float(g1::kJoints[j].upper);
         float& q = out.frames[r].q[j];
@@ -202,8 +225,11 @@ template <class Preset> class Generator {
           q = std::isnan(q) ? 0.0f : std::min(std::max(q, lo), hi);
         }
       }
+      // The blend's reference is the motion before the lift, so the two stay independent.
+      if (r + 2 >= model::kFutureFrames) emitted_[r + 2 - model::kFutureFrames] = out.frames[r];
       if (ground_correction_) out.ground_lift = std::max(out.ground_lift, lift_onto_ground(out.frames[r], fk_));
     }
+    have_emitted_ = true;
     return out;
   }
 
@@ -242,6 +268,7 @@ template <class Preset> class Generator {
     }
     schedule_ = folder_.schedule();
     ground_correction_ = options.ground_correction;
+    set_boundary_blend_frames(options.boundary_blend_frames);
     strict_prompts_ = options.strict_prompts;
     composer_ = diffusion::Composer<Motion>(text_prior_.get(), valence_prior_.get(), arousal_prior_.get());
     guidance_ = folder_.default_guidance;
@@ -282,6 +309,9 @@ template <class Preset> class Generator {
   HeadingState<float> heading_;
   std::uint64_t next_index_ = 0;
   bool ground_correction_ = true;
+  std::size_t blend_frames_ = 3;
+  std::array<RobotPose<float>, 2> emitted_{};  // the last two poses emitted (before the lift): the blend's reference
+  bool have_emitted_ = false;
   bool strict_prompts_ = false;
   Primitive primitive_;
 };

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -169,6 +170,67 @@ TEST(Generator, GroundCorrectionLiftsOnlyTheEmittedPoses) {
   EXPECT_GT(lifted, 0u) << "the rollout never put a sole below the floor: the test checks nothing";
   std::printf("ground correction: %zu of %zu frames lifted, by up to %.4f m\n", lifted, std::size_t(30 * model::kFutureFrames),
               double(most));
+}
+
+// The boundary blend changes only the first frames of each primitive, continues the velocity across
+// the boundary (frame 0 = the previous two frames extrapolated, where no limit clamps it), and lowers
+// the jerk that spans boundaries; the model's features are the same with it on or off.
+TEST(Generator, BoundaryBlendSmoothsOnlyTheStartOfEachPrimitive) {
+  auto on = open<model::TinyPreset>(model_dir("tiny"));
+  typename Generator<model::TinyPreset>::Options o;
+  o.tokenizer_merges = kMerges;
+  o.boundary_blend_frames = 0;
+  o.ground_correction = false;
+  auto off = Generator<model::TinyPreset>::load(model_dir("tiny"), o);
+  on->set_ground_correction(false);
+  ASSERT_EQ(on->boundary_blend_frames(), 3u);
+  ASSERT_EQ(off->boundary_blend_frames(), 0u);
+  for (auto* g : {on.get(), off.get()}) {
+    g->set_prompt("walk");
+    g->set_seed(9);
+    g->reset(RobotPose<float>{Vec3<float>(0.0f, 0.0f, 0.793f), Quat<float>::Identity(), {}});
+  }
+  std::vector<RobotPose<float>> a, b;
+  std::size_t predicted = 0;
+  for (int k = 0; k < 20; ++k) {
+    const Primitive& pa = on->next();
+    const Primitive& pb = off->next();
+    EXPECT_EQ(pb.boundary_offset, 0.0f);
+    for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
+      ASSERT_EQ(std::memcmp(pa.features[r].data(), pb.features[r].data(), sizeof(float) * model::kFeatures), 0) << k << " " << r;
+      if (r >= 3) {
+        EXPECT_EQ(pa.frames[r].q, pb.frames[r].q) << k << " " << r;
+      }
+    }
+    if (k > 0) {
+      const std::size_t n = a.size();
+      for (std::size_t j = 0; j < g1::kNumJoints; ++j) {
+        const float lo = float(g1::kJoints[j].lower), hi = float(g1::kJoints[j].upper);
+        const float want = 2.0f * a[n - 1].q[j] - a[n - 2].q[j];
+        if (want > lo && want < hi) {
+          EXPECT_NEAR(pa.frames[0].q[j], want, 1e-5f) << k << " joint " << j;
+          ++predicted;
+        }
+      }
+    }
+    a.insert(a.end(), pa.frames.begin(), pa.frames.end());
+    b.insert(b.end(), pb.frames.begin(), pb.frames.end());
+  }
+  EXPECT_GT(predicted, 100u);
+  // Third differences whose window spans a boundary (frames 8k-2 .. 8k+1 and the two after).
+  auto boundary_jerk = [](const std::vector<RobotPose<float>>& m) {
+    double sum = 0.0;
+    for (std::size_t i = 8; i + 3 < m.size(); ++i) {
+      const std::size_t last = (i + 3) % 8;
+      if (last > 2) continue;
+      for (std::size_t j = 0; j < g1::kNumJoints; ++j)
+        sum += std::abs(double(m[i + 3].q[j]) - 3.0 * m[i + 2].q[j] + 3.0 * m[i + 1].q[j] - double(m[i].q[j]));
+    }
+    return sum;
+  };
+  const double ja = boundary_jerk(a), jb = boundary_jerk(b);
+  std::printf("boundary jerk (sum of |third differences| spanning a boundary): blend %.3f, none %.3f\n", ja, jb);
+  EXPECT_LT(ja, 0.8 * jb);
 }
 
 // Two threads split the big Linears' output rows; every number must come out exactly as on one.

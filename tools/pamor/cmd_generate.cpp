@@ -11,7 +11,7 @@ namespace pamor::cli {
 int cmd_generate(int argc, char** argv) {
   const Args args(argc, argv,
                   {"--model", "--prompt", "--valence", "--arousal", "--seconds", "--seed", "--out", "--fps", "--script",
-                   "--threads", "--tokenizer", "--guidance", "--guidance-steps", "--guidance-rescale", "--batch", "--results"},
+                   "--threads", "--tokenizer", "--guidance", "--guidance-steps", "--guidance-rescale", "--batch", "--results", "--boundary-blend"},
                   {"--no-ground-correction", "--strict-prompt"});
   // Usage errors before the model is read.
   if (args.has("--batch")) {

@@ -51,8 +51,8 @@ const Command kCommands[] = {
      "  --ground             shift the clip vertically so its feet stand on z = 0: the 5th percentile over\n"
      "                       frames of the lower ankle keypoint is put at 0.036 m, its height standing flat\n"},
     {"generate", pamor::cli::cmd_generate,
-     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A] [--guidance-steps K] [--guidance-rescale PHI] [--no-ground-correction] [--strict-prompt] | "
-     "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N] [--no-ground-correction] [--strict-prompt]",
+     "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] [--script E.json] [--guidance T,V,A] [--guidance-steps K] [--guidance-rescale PHI] [--no-ground-correction] [--boundary-blend N] [--strict-prompt] | "
+     "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N] [--no-ground-correction] [--boundary-blend N] [--strict-prompt]",
      "roll a model out: whole-body G1 motion for an action and an affect, with edits while it moves",
      "  --model DIR          a model folder (weights/pamor-small); every file is checked against its manifest\n"
      "  --prompt TEXT        the action in words, e.g. \"wave right hand\"\n"
@@ -74,6 +74,8 @@ const Command kCommands[] = {
      "  --tokenizer FILE     CLIP merges (default: the model folder's clip_bpe_merges.txt)\n"
      "  --no-ground-correction  write the poses as decoded: by default each frame whose lowest sole point is\n"
      "                       below z = 0 is raised until it is not (the model's own history is unchanged)\n"
+     "  --boundary-blend N   blend the first N frames of each primitive into the velocity of the frames\n"
+     "                       before it, so that boundaries carry no jerk spike (0..8, default 3; 0: off)\n"
      "  --strict-prompt      refuse (exit 1) a prompt with words outside the model's vocabulary; by default\n"
      "                       they are named on stderr, with the actions the model knows, and it generates anyway\n"
      "  Prints, per primitive, the commanded valence/arousal and those the labeller measures on the motion\n"

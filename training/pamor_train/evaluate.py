@@ -40,11 +40,14 @@ from . import kinematics as K
 ROW = re.compile(r"^\s*(\d+)\s+([\d.]+)\s+([+-][\d.]+) / ([+-][\d.]+|nan)\s+([+-][\d.]+) / ([+-][\d.]+|nan)\s*(.*)$")
 SUMMARY = re.compile(r"^(\d+) primitives .*?, (\d+) joint values clamped .*?min ([\d.]+) / median ([\d.]+) / max ([\d.]+)")
 FPS = 20.0
+# Passed to every `pamor generate` (--generate-args), e.g. "--no-ground-correction --boundary-blend 0"
+# to score the model's raw output.
+GENERATE_ARGS: List[str] = []
 
 
 def run_generate(pamor: str, model: str, prompt: str, valence: float, arousal: float, seed: int, seconds: float,
                  out_csv: str, script: str = None, guidance: List[float] = None) -> dict:
-    cmd = [pamor, "generate", "--model", model, "--prompt", prompt, "--valence", f"{valence:.4f}",
+    cmd = [pamor, "generate", "--model", model, *GENERATE_ARGS, "--prompt", prompt, "--valence", f"{valence:.4f}",
            "--arousal", f"{arousal:.4f}", "--seed", str(seed), "--seconds", f"{seconds:g}", "--out", out_csv]
     if script:
         cmd += ["--script", script]
@@ -73,7 +76,7 @@ def run_batch(pamor: str, model: str, jobs: List[dict], jobs_path: str, results_
     Its progress goes to stderr as it runs."""
     with open(jobs_path, "w", encoding="utf-8") as f:
         f.writelines(json.dumps(j) + "\n" for j in jobs)
-    cmd = [pamor, "generate", "--model", model, "--batch", jobs_path, "--results", results_path]
+    cmd = [pamor, "generate", "--model", model, *GENERATE_ARGS, "--batch", jobs_path, "--results", results_path]
     r = subprocess.run(cmd, stdout=subprocess.DEVNULL)
     if r.returncode != 0:
         raise RuntimeError(f"{' '.join(cmd)} failed ({r.returncode}); its message is above")
@@ -422,7 +425,11 @@ def main(argv=None) -> int:
                     help="the split whose action classes give the canonical prompts")
     ap.add_argument("--guidance", type=guidance_weights, default=None, metavar="T,V,A",
                     help="the composer's weights for every rollout, each in [0, 20] (default: the model's)")
+    ap.add_argument("--generate-args", default="", help="more options for every pamor generate, e.g. "
+                    "'--no-ground-correction --boundary-blend 0' (the model's raw output)")
     a = ap.parse_args(argv)
+    import shlex
+    GENERATE_ARGS[:] = shlex.split(a.generate_args)
     os.makedirs(a.out, exist_ok=True)
     prompts = canonical_prompts(a.corpus, a.prompts_split)
     if a.prompts:

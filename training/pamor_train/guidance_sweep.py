@@ -14,7 +14,9 @@ arousal guidance on the first K denoising steps only, guidance rescaling PHI.
 Choice (stated, applied in this order): points whose pooled cross-axis |rho| are both <= 0.10 and
 whose median joint jerk is <= 1.25 x that of the model's current default are admissible; among
 them the highest score = min(valence rho, arousal rho) - 0.25 (|valence slope - 1| + |arousal
-slope - 1|) wins. Writes OUT/sweep.json, OUT/sweep.md and OUT/sweep.png (the trade-off)."""
+slope - 1|) wins, except that points within TIE (0.05) of the best score count as equal and the one
+with the largest text weight among them wins (how well the motion follows the prompt is not scored
+here, so the text guidance is not traded for a gain this small). Writes OUT/sweep.json, OUT/sweep.md and OUT/sweep.png (the trade-off)."""
 import argparse
 import json
 import os
@@ -45,6 +47,20 @@ def score(s: dict) -> float:
 def admissible(s: dict, jerk_limit: float) -> bool:
     p = s["pooled"]
     return abs(p["cross_vcmd_arousal_rho"]) <= 0.10 and abs(p["cross_acmd_valence_rho"]) <= 0.10 and s["jerk_median"] <= jerk_limit
+
+
+TIE = 0.05
+
+
+def choose(points, limit: float):
+    """The stated rule above: admissible points, best score, ties (within TIE) to the larger text weight
+    (then the higher score)."""
+    ok = [p for p in points if admissible(p["summary"], limit)]
+    if not ok:
+        return None
+    top = max(p["score"] for p in ok)
+    near = [p for p in ok if p["score"] >= top - TIE]
+    return max(near, key=lambda p: (p["guidance"][0], p["score"]))
 
 
 def plot(points, default, chosen, path: str) -> None:
@@ -149,13 +165,11 @@ def main(argv=None) -> int:
     points = run([(g, 10, 0.0) for g in grid_points], "weights")
     default = next(p for p in points if p["guidance"] == default_g)
     limit = 1.25 * default["summary"]["jerk_median"]
-    ok = [p for p in points if admissible(p["summary"], limit)]
-    best = max(ok, key=lambda p: p["score"]) if ok else None
+    best = choose(points, limit)
     variants = [(int(k), float(phi)) for k, phi in (v.split(":") for v in a.variants.split(",") if v.strip())]
     if best is not None and variants:
         points += run([(best["guidance"], k, phi) for k, phi in variants], "variants")
-    ok = [p for p in points if admissible(p["summary"], limit)]
-    chosen = max(ok, key=lambda p: p["score"]) if ok else None
+    chosen = choose(points, limit)
     res = {"args": vars(a), "prompts": prompts, "default": default_g, "jerk_limit": limit,
            "chosen": {"weights": chosen["guidance"], "affect_steps": chosen["affect_steps"], "rescale": chosen["rescale"]}
            if chosen else None, "points": points}
