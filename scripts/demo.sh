@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
-# The Quick start's first command: builds `pamor`, generates 10 s of "wave right hand" (happy,
-# lively) with the shipped weights and renders a contact sheet of it when the MuJoCo plugin is
-# built; then labels a shipped G1 clip — forward kinematics, 20 Hz features, corpus statistics and
-# the valence/arousal of every 400 ms primitive. Outputs land in out/.
+# The Quick start's first command: builds `pamor`, generates 10 s of "wave right hand" twice with
+# the shipped weights — sad (valence -0.7) and happy (valence +0.7), same seed and arousal — and
+# renders them as the two rows of one contact sheet when the MuJoCo plugin is built; then labels a
+# shipped G1 clip — forward kinematics, 20 Hz features, corpus statistics and the valence/arousal of
+# every 400 ms primitive. Outputs land in out/.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup-debian.sh build mujoco
@@ -12,14 +13,19 @@ pamor=build/tools/pamor
 clips=assets/motions/g1-moves
 mkdir -p out
 
-echo "generating 10 s of 'wave right hand' at valence +0.7, arousal +0.5 with weights/pamor-small"
-$pamor generate --model weights/pamor-small --prompt "wave right hand" --valence 0.7 --arousal 0.5 \
-  --seconds 10 --seed 1 --out out/wave.csv
+for v in -0.7 0.7; do
+  name=$([ "$v" = -0.7 ] && echo sad || echo happy)
+  echo "generating 10 s of 'wave right hand' at valence $v, arousal +0.3 with weights/pamor-small"
+  $pamor generate --model weights/pamor-small --prompt "wave right hand" --valence "$v" --arousal 0.3 \
+    --seconds 10 --seed 1 --out "out/wave_$name.csv"
+  echo
+done
 if $pamor help 2>&1 | grep -q '^  render '; then
-  $pamor render --in out/wave.csv --fps 20 --out out/wave.png --frames 12 --cols 6
-  echo "wrote out/wave.csv and its contact sheet out/wave.png"
+  $pamor render --in out/wave_sad.csv,out/wave_happy.csv --fps 20 --out out/wave.png --frames 8 \
+    --title "valence -0.7|valence +0.7"
+  echo "wrote out/wave_sad.csv, out/wave_happy.csv and their contact sheet out/wave.png (one row each)"
 else
-  echo "wrote out/wave.csv (no MuJoCo renderer in this build: no contact sheet)"
+  echo "wrote out/wave_sad.csv and out/wave_happy.csv (no MuJoCo renderer in this build: no contact sheet)"
 fi
 echo
 
