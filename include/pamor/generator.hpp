@@ -18,7 +18,7 @@
 // emitted pose is raised so that no sole point is below z = 0 (kinematics/ground_contact.hpp); the
 // decoder's feature frames and the history fed back to the model are not touched, so the model
 // rolls out exactly as without it, and only Primitive::frames differ.
-// Boundary blend (on by default over 3 frames, Options::boundary_blend_frames /
+// Boundary blend (on by default over the whole primitive, 8 frames, Options::boundary_blend_frames /
 // set_boundary_blend_frames(); 0 turns it off): the first frames of each primitive are blended into
 // the velocity of the frames before it (motion/boundary_blend.hpp), so that boundaries carry no
 // jerk spike; like the ground correction it changes the emitted poses only. Order per frame:
@@ -80,7 +80,7 @@ template <class Preset> class Generator {
     bool ground_correction = true;
     /// Frames at the start of each primitive blended into the previous motion's velocity (0: off;
     /// at most 8).
-    std::size_t boundary_blend_frames = 3;
+    std::size_t boundary_blend_frames = 8;
     /// Refuse prompts with words outside the model's vocabulary (check_prompt()): encode_prompt()
     /// and set_prompt() throw pamor::Error naming them. Off: they are encoded all the same (through
     /// the shared row), and the caller may warn with check_prompt().
@@ -309,7 +309,7 @@ template <class Preset> class Generator {
   HeadingState<float> heading_;
   std::uint64_t next_index_ = 0;
   bool ground_correction_ = true;
-  std::size_t blend_frames_ = 3;
+  std::size_t blend_frames_ = 8;
   std::array<RobotPose<float>, 2> emitted_{};  // the last two poses emitted (before the lift): the blend's reference
   bool have_emitted_ = false;
   bool strict_prompts_ = false;

@@ -74,8 +74,19 @@ def main():
         check(p.returncode == 0, "corpus build failed")
         c = store.load(out)
         check(not os.path.exists(out + ".partial"), "partial folder left behind")
-        segs = [s for s in c.sequences if s["kind"] == "segment"]
+        segs = [s for s in c.sequences if s["kind"] == "segment" and "tempo" not in s]
+        warped = [s for s in c.sequences if "tempo" in s]
         chains = [s for s in c.sequences if s["kind"] == "chain"]
+        # Time-warped copies: training segments only, two each, at a tempo in 0.6..1.5 away from 1,
+        # with the original's length divided by the tempo (resampled back to 20 Hz).
+        by_seg = {s["id"]: s for s in segs}
+        check(len(warped) > 0, "no time-warped copies")
+        for w in warped:
+            src = by_seg.get(w["warped_from"])
+            check(src is not None and src["split"] == "train" == w["split"], f"{w['id']}: not a copy of a training segment")
+            check(0.6 <= w["tempo"] <= 1.5 and abs(w["tempo"] - 1) >= 0.1, f"{w['id']}: tempo {w['tempo']}")
+            check(abs(w["frames"] - (src["frames"] - 1) / w["tempo"] - 1) <= 1.5, f"{w['id']}: {w['frames']} frames from {src['frames']}")
+        check(all(sum(1 for w in warped if w["warped_from"] == s["id"]) <= 2 for s in segs), "more than two copies of a segment")
         check(len(segs) >= 2 + n_bandai // 2, f"only {len(segs)} segments")
         check(len(chains) >= 1, "no chains")
         sources = {s["source"] for s in segs}
@@ -93,7 +104,7 @@ def main():
         # Labels = pamor label, per frame and per primitive (stride 8), at float32 precision.
         stats = os.path.join(out, "va_stats.json")
         for i, s in enumerate(c.sequences):
-            csv = os.path.join(work, "segments" if s["kind"] == "segment" else "chains", s["id"] + ".csv")
+            csv = os.path.join(work, "tempo" if "tempo" in s else "segments" if s["kind"] == "segment" else "chains", s["id"] + ".csv")
             lab, prim = os.path.join(tmp, "l.csv"), os.path.join(tmp, "p.csv")
             pamor(exe, "label", "--in", csv, "--fps", "20", "--stats", stats, "--out", lab, "--primitives", prim)
             L = np.loadtxt(lab, delimiter=",", skiprows=1, ndmin=2)

@@ -172,7 +172,7 @@ TEST(Generator, GroundCorrectionLiftsOnlyTheEmittedPoses) {
               double(most));
 }
 
-// The boundary blend changes only the first frames of each primitive, continues the velocity across
+// The boundary blend changes only the first frames of each primitive, continues the motion across
 // the boundary (frame 0 = the previous two frames extrapolated, where no limit clamps it), and lowers
 // the jerk that spans boundaries; the model's features are the same with it on or off.
 TEST(Generator, BoundaryBlendSmoothsOnlyTheStartOfEachPrimitive) {
@@ -183,7 +183,8 @@ TEST(Generator, BoundaryBlendSmoothsOnlyTheStartOfEachPrimitive) {
   o.ground_correction = false;
   auto off = Generator<model::TinyPreset>::load(model_dir("tiny"), o);
   on->set_ground_correction(false);
-  ASSERT_EQ(on->boundary_blend_frames(), 3u);
+  ASSERT_EQ(on->boundary_blend_frames(), 8u);  // the default: the whole primitive
+  on->set_boundary_blend_frames(4);             // so that frames 4..7 can be checked untouched
   ASSERT_EQ(off->boundary_blend_frames(), 0u);
   for (auto* g : {on.get(), off.get()}) {
     g->set_prompt("walk");
@@ -198,7 +199,7 @@ TEST(Generator, BoundaryBlendSmoothsOnlyTheStartOfEachPrimitive) {
     EXPECT_EQ(pb.boundary_offset, 0.0f);
     for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
       ASSERT_EQ(std::memcmp(pa.features[r].data(), pb.features[r].data(), sizeof(float) * model::kFeatures), 0) << k << " " << r;
-      if (r >= 3) {
+      if (r >= 4) {
         EXPECT_EQ(pa.frames[r].q, pb.frames[r].q) << k << " " << r;
       }
     }

@@ -19,18 +19,22 @@ RobotPose<double> pose(double q, double z) {
   return p;
 }
 
-TEST(BoundaryBlend, FrameZeroContinuesThePreviousVelocityAndTheOffsetFades) {
+TEST(BoundaryBlend, FrameZeroContinuesThePreviousMotionAndTheCorrectionFades) {
   // Previous motion moves at +0.1 rad per frame; the new primitive starts 0.5 rad off and still.
   const RobotPose<double> a = pose(0.0, 0.70), b = pose(0.1, 0.72);
   RobotPose<double> p[8];
   for (auto& f : p) f = pose(0.7, 0.80);
-  const double largest = pamor::blend_primitive_start(a, b, p, 8, 3);
+  const double largest = pamor::blend_primitive_start(a, b, p, 8, 4);
   EXPECT_NEAR(largest, 0.5, 1e-12);                          // predicted 0.2, generated 0.7
   EXPECT_NEAR(p[0].q[5], 0.2, 1e-12);                        // = 2 * 0.1 - 0.0
   EXPECT_NEAR(p[0].root_pos.z(), 0.74, 1e-12);               // = 2 * 0.72 - 0.70
-  EXPECT_NEAR(p[1].q[5], 0.7 - 0.5 * 0.75, 1e-12);           // weight (1 + cos(pi / 3)) / 2 = 0.75
-  EXPECT_NEAR(p[2].q[5], 0.7 - 0.5 * 0.25, 1e-12);           // weight (1 + cos(2 pi / 3)) / 2 = 0.25
-  for (int r = 3; r < 8; ++r) EXPECT_EQ(p[r].q[5], 0.7) << r;  // from frame 3 on: as generated
+  // Hand-worked Hermite weights at t = r / 4: offset d = -0.5, velocity mismatch e = +0.1 per frame.
+  for (int r = 0; r < 4; ++r) {
+    const double t = r / 4.0;
+    const double h00 = 2 * t * t * t - 3 * t * t + 1, h10 = (t * t * t - 2 * t * t + t) * 4;
+    EXPECT_NEAR(p[r].q[5], 0.7 - 0.5 * h00 + 0.1 * h10, 1e-12) << r;
+  }
+  for (int r = 4; r < 8; ++r) EXPECT_EQ(p[r].q[5], 0.7) << r;  // from frame 4 on: as generated
   for (const auto& f : p) {
     EXPECT_EQ(f.root_pos.x(), 1.0);
     EXPECT_EQ(f.root_pos.y(), 2.0);
@@ -65,11 +69,13 @@ TEST(BoundaryBlend, NonFiniteInputIsNotSpread) {
   }
 }
 
-TEST(BoundaryBlend, WeightsAreAHalfCosine) {
-  EXPECT_EQ(pamor::boundary_blend_weight<double>(0, 3), 1.0);
-  EXPECT_NEAR(pamor::boundary_blend_weight<double>(1, 2), 0.5, 1e-15);
-  EXPECT_EQ(pamor::boundary_blend_weight<double>(3, 3), 0.0);
-  EXPECT_EQ(pamor::boundary_blend_weight<double>(7, 3), 0.0);
+TEST(BoundaryBlend, HermiteWeights) {
+  EXPECT_EQ(pamor::boundary_blend_weights<double>(0, 4).position, 1.0);
+  EXPECT_EQ(pamor::boundary_blend_weights<double>(0, 4).velocity, 0.0);
+  EXPECT_NEAR(pamor::boundary_blend_weights<double>(1, 2).position, 0.5, 1e-15);     // 2/8 - 3/4 + 1
+  EXPECT_NEAR(pamor::boundary_blend_weights<double>(1, 2).velocity, 0.25, 1e-15);    // (1/8 - 1/2 + 1/2) * 2
+  EXPECT_EQ(pamor::boundary_blend_weights<double>(3, 3).position, 0.0);
+  EXPECT_EQ(pamor::boundary_blend_weights<double>(7, 3).velocity, 0.0);
 }
 
 }  // namespace

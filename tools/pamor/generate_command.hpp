@@ -258,7 +258,7 @@ template <class Preset> int run_generate_batch(const Args& args) {
   opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
   opt.ground_correction = !args.flag("--no-ground-correction");
-  opt.boundary_blend_frames = std::size_t(args.integer("--boundary-blend", 3, 0, static_cast<long long>(model::kFutureFrames)));
+  opt.boundary_blend_frames = std::size_t(args.integer("--boundary-blend", 8, 0, static_cast<long long>(model::kFutureFrames)));
   opt.strict_prompts = args.flag("--strict-prompt");
   const double fps_out = args.has("--fps") ? args.number("--fps", true) : kFeatureFps;
   auto gen = Generator<Preset>::load(args.str("--model"), opt);
@@ -302,7 +302,7 @@ template <class Preset> int run_generate(const Args& args) {
   opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
   opt.ground_correction = !args.flag("--no-ground-correction");
-  opt.boundary_blend_frames = std::size_t(args.integer("--boundary-blend", 3, 0, static_cast<long long>(model::kFutureFrames)));
+  opt.boundary_blend_frames = std::size_t(args.integer("--boundary-blend", 8, 0, static_cast<long long>(model::kFutureFrames)));
   opt.strict_prompts = args.flag("--strict-prompt");
   std::vector<double> guidance;
   if (args.has("--guidance")) {
