@@ -249,17 +249,23 @@ inline std::string result_line(std::size_t i, const GenerateJob& job, const diff
   return s + "]}";
 }
 
-/// pamor generate --batch: every job is a rollout from the standing pose with its own seed, as a
-/// single run with the same arguments would do it, on one loaded model.
-template <class Preset> int run_generate_batch(const Args& args) {
-  const std::string jobs_path = args.str("--batch");
-  const std::vector<GenerateJob> jobs = read_jobs(jobs_path);  // all of it checked before the model loads
+/// The generator's options from the command line, the same in single and batch mode.
+template <class Preset> typename Generator<Preset>::Options generator_options(const Args& args) {
   typename Generator<Preset>::Options opt;
   opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
   opt.ground_correction = !args.flag("--no-ground-correction");
   opt.boundary_blend_frames = std::size_t(args.integer("--boundary-blend", 8, 0, static_cast<long long>(model::kFutureFrames)));
   opt.strict_prompts = args.flag("--strict-prompt");
+  return opt;
+}
+
+/// pamor generate --batch: every job is a rollout from the standing pose with its own seed, as a
+/// single run with the same arguments would do it, on one loaded model.
+template <class Preset> int run_generate_batch(const Args& args) {
+  const std::string jobs_path = args.str("--batch");
+  const std::vector<GenerateJob> jobs = read_jobs(jobs_path);  // all of it checked before the model loads
+  const typename Generator<Preset>::Options opt = generator_options<Preset>(args);
   const double fps_out = args.has("--fps") ? args.number("--fps", true) : kFeatureFps;
   auto gen = Generator<Preset>::load(args.str("--model"), opt);
   const diffusion::Guidance model_guidance = gen->guidance();
@@ -298,12 +304,7 @@ template <class Preset> int run_generate_batch(const Args& args) {
 template <class Preset> int run_generate(const Args& args) {
   using namespace generate_detail;
   if (args.has("--batch")) return run_generate_batch<Preset>(args);
-  typename Generator<Preset>::Options opt;
-  opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
-  if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
-  opt.ground_correction = !args.flag("--no-ground-correction");
-  opt.boundary_blend_frames = std::size_t(args.integer("--boundary-blend", 8, 0, static_cast<long long>(model::kFutureFrames)));
-  opt.strict_prompts = args.flag("--strict-prompt");
+  const typename Generator<Preset>::Options opt = generator_options<Preset>(args);
   std::vector<double> guidance;
   if (args.has("--guidance")) {
     guidance = args.numbers("--guidance", ',', 3);

@@ -54,7 +54,9 @@ def synthetic_corpus(root: str) -> None:
                 STATS, {})
 
 
-class TrainTest(unittest.TestCase):
+class SyntheticCorpusCase(unittest.TestCase):
+    """A test case with the synthetic corpus in a temporary folder (cls.corpus_dir, cls.corpus)."""
+
     @classmethod
     def setUpClass(cls):
         cls.tmp = tempfile.TemporaryDirectory()
@@ -65,6 +67,9 @@ class TrainTest(unittest.TestCase):
     @classmethod
     def tearDownClass(cls):
         cls.tmp.cleanup()
+
+
+class TrainTest(SyntheticCorpusCase):
 
     def test_windows_align_with_corpus_labels(self):
         w = data_mod.load_windows(self.corpus, "train")
@@ -160,19 +165,8 @@ torch.save(prior.state_dict(), out + "/final-rank%%d.pt" %% common.dist_info()[0
 """
 
 
-class PriorStageTest(unittest.TestCase):
+class PriorStageTest(SyntheticCorpusCase):
     """The prior stage's sampling, latent cache and balance, and its distributed run."""
-
-    @classmethod
-    def setUpClass(cls):
-        cls.tmp = tempfile.TemporaryDirectory()
-        cls.corpus_dir = os.path.join(cls.tmp.name, "corpus")
-        synthetic_corpus(cls.corpus_dir)
-        cls.corpus = store.load(cls.corpus_dir)
-
-    @classmethod
-    def tearDownClass(cls):
-        cls.tmp.cleanup()
 
     def test_balanced_weights_equalise_action_cells(self):
         w = data_mod.load_windows(self.corpus, "train")
