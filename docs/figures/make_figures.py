@@ -3,7 +3,7 @@
 
   /usr/bin/python3 docs/figures/make_figures.py [build/tools/pamor]
 
-keypoints.png: the 14 keypoints (DESIGN 2.3) of the G1 from `pamor fk`, at the zero pose and at a
+keypoints.png: the 14 keypoints (docs/design.md §3) of the G1 from `pamor fk`, at the zero pose and at a
 frame of the shipped B_HandsUp clip. demo_va.png: what `scripts/demo.sh` prints, as a picture:
 the clip's per-primitive arm expansiveness, valence and arousal from `pamor label`.
 Needs python3-matplotlib (docs only; nothing else uses it).
