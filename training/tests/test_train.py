@@ -200,9 +200,9 @@ class PriorStageTest(SyntheticCorpusCase):
     def test_converged_detects_a_flat_held_out_loss(self):
         from pamor_train.train import prior_stage
         log = common_log([1.0, 0.8, 0.7, 0.69, 0.70, 0.695, 0.699])
-        self.assertTrue(prior_stage.converged(log, 1, patience=3, min_delta=0.02))
-        self.assertFalse(prior_stage.converged(common_log([1.0, 0.8, 0.7, 0.69, 0.70, 0.68, 0.699]), 1, patience=3, min_delta=0.001))
-        self.assertFalse(prior_stage.converged(common_log([1.0, 0.5, 0.25, 0.12]), 1, patience=2, min_delta=0.01))
+        self.assertTrue(prior_stage.converged(log, patience=3, min_delta=0.02))
+        self.assertFalse(prior_stage.converged(common_log([1.0, 0.8, 0.7, 0.69, 0.70, 0.68, 0.699]), patience=3, min_delta=0.001))
+        self.assertFalse(prior_stage.converged(common_log([1.0, 0.5, 0.25, 0.12]), patience=2, min_delta=0.01))
 
     def test_two_processes_take_the_one_process_steps(self):
         """torchrun with 2 gloo processes, each on half of every batch, ends with the weights of one

@@ -88,7 +88,7 @@ class HeldOut:
         return out
 
 
-def converged(log, every: int, patience: int, min_delta: float) -> bool:
+def converged(log, patience: int, min_delta: float) -> bool:
     """True when the held-out loss has not improved on its best by more than min_delta (relative)
     over the last `patience` evaluations."""
     vals = [r["held_out"] for r in log.rows if "held_out" in r]
@@ -186,7 +186,7 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
         if step % log_every == 0 or step == steps or "held_out" in info:
             log.add(step, **info)
         if probe is not None and "held_out" in info:
-            stop = converged(log, es["every"], es["patience"], es["min_delta"])
+            stop = converged(log, es["patience"], es["min_delta"])
         if stop or step % tcfg.get("checkpoint_every", 200) == 0 or step == steps:
             common.checkpoint(ck_path, {"model": prior}, opt, gen, step, log, converged=stop)
             log.write(out_dir, f"prior_{condition}")
