@@ -9,7 +9,7 @@ that reaches the 29 actuated joints is emitted; fixed leaf links (camera, IMU, h
 import sys
 import xml.etree.ElementTree as ET
 
-# Unitree's joint order (DDS motor index = MJCF actuator order), DESIGN 2.1.
+# Unitree's joint order (DDS motor index = MJCF actuator order), docs/design.md §1.
 JOINT_ORDER = [
     "left_hip_pitch_joint", "left_hip_roll_joint", "left_hip_yaw_joint", "left_knee_joint",
     "left_ankle_pitch_joint", "left_ankle_roll_joint",

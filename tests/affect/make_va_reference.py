@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Writes data/va_reference.json: an independent NumPy implementation of DESIGN 2.5's statistics and
+"""Writes data/va_reference.json: an independent NumPy implementation of docs/design.md §5's statistics and
 labels (z-scores with the population std, numpy.percentile's default "linear" method, winsorised
 rescaling, 8-frame primitive means) on seeded random cue rows. test_va_reference.cpp checks the C++
 labeller against it. Run from anywhere: /usr/bin/python3 tests/affect/make_va_reference.py

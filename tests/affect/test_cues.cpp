@@ -1,4 +1,4 @@
-// The five cues of DESIGN 2.5 on constructed motions whose values can be worked out by hand.
+// The five cues of docs/design.md §5 on constructed motions whose values can be worked out by hand.
 #include <gtest/gtest.h>
 
 #include <cmath>

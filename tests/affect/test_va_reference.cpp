@@ -1,4 +1,4 @@
-// The labeller against an independent NumPy implementation of DESIGN 2.5 (make_va_reference.py,
+// The labeller against an independent NumPy implementation of docs/design.md §5 (make_va_reference.py,
 // which wrote data/va_reference.json): 203 seeded random cue rows, their statistics, per-frame
 // labels and 25 primitive labels.
 #include <gtest/gtest.h>

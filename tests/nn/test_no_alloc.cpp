@@ -1,4 +1,4 @@
-// The run-time path allocates nothing (DESIGN 2.9): every forward pass of every block, at the
+// The run-time path allocates nothing (docs/design.md §9): every forward pass of every block, at the
 // `small` preset's sizes and in every weight format, runs while a global operator new / malloc
 // counter and Eigen's malloc guard watch.
 #define EIGEN_RUNTIME_NO_MALLOC

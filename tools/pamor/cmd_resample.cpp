@@ -12,7 +12,7 @@ namespace pamor::cli {
 
 namespace {
 
-/// Height of the ankle-roll origin above the sole when the foot stands flat (DESIGN 2.4).
+/// Height of the ankle-roll origin above the sole when the foot stands flat (docs/design.md §4).
 constexpr double kAnkleHeightFlat = 0.036;
 
 /// The vertical shift that puts the clip's feet on z = 0: the 5th percentile over frames of the

@@ -1,4 +1,4 @@
-"""Architecture configs and the `small` / `paper` presets (DESIGN 2.6).
+"""Architecture configs and the `small` / `paper` presets (docs/design.md §6).
 
 Each component's config is what goes, as JSON, into the `config` metadata entry of its
 safetensors file, so a loader (Python or C++) rebuilds the network from the file alone.

@@ -1,6 +1,6 @@
 """Convert public CLIP text-tower weights into the project's text_encoder.safetensors.
 
-DESIGN 2.6: the core loads real CLIP ViT-B/32 text weights converted from their public checkpoint.
+docs/design.md §6: the core loads real CLIP ViT-B/32 text weights converted from their public checkpoint.
 Nothing is downloaded here; the user fetches the checkpoint and runs
 
   /usr/bin/python3 -m pamor_train.convert_clip --in ViT-B-32.pt --out MODEL_DIR/text_encoder.safetensors

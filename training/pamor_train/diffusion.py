@@ -1,4 +1,4 @@
-"""Cosine-schedule DDPM with x0-prediction, 10-step respacing and the guidance composer (DESIGN 2.7).
+"""Cosine-schedule DDPM with x0-prediction, 10-step respacing and the guidance composer (docs/design.md §7).
 
 All schedule arithmetic is float64 (numpy); tensors are cast to the model dtype only where they
 multiply latents.

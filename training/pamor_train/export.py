@@ -1,4 +1,4 @@
-"""Model folder export / import (DESIGN 2.8, docs/weights-format.md).
+"""Model folder export / import (docs/design.md §8, docs/weights-format.md).
 
 A folder holds manifest.json and one safetensors file per component:
 mvae.safetensors, text_encoder.safetensors, prior_text / prior_valence / prior_arousal.safetensors.

@@ -1,4 +1,4 @@
-"""The 69-d per-frame feature vector of DESIGN 2.4 (paper eq. 1), encode and decode.
+"""The 69-d per-frame feature vector of docs/design.md §4 (paper eq. 1), encode and decode.
 
 Frame t (from frames t and t-1):
   [sin roll, cos roll, sin pitch, cos pitch, d_yaw, f_L, f_R, db_x, db_y, db_z, b_z, q (29), dq (29)]
@@ -119,7 +119,7 @@ def decode(features, start_pos, start_yaw):
 
 
 def split_csv_rows(rows):
-    """36-column motion CSV rows (DESIGN 2.2) -> (root_pos, root_quat xyzw, q)."""
+    """36-column motion CSV rows (docs/design.md §2) -> (root_pos, root_quat xyzw, q)."""
     rows = np.asarray(rows, dtype=np.float64)
     if rows.ndim != 2 or rows.shape[1] != 7 + NUM_JOINTS:
         raise ValueError(f"motion rows must have 36 columns, got shape {rows.shape}")

@@ -80,7 +80,7 @@ def make_golden(bundle, seed: int = 1234) -> Dict[str, np.ndarray]:
     randn = lambda *shape: torch.randn(*shape, generator=gen, dtype=torch.float64)
     out: Dict[str, np.ndarray] = {}
 
-    # Features and keypoints of a constructed clip (DESIGN 2.3, 2.4), at 20 fps.
+    # Features and keypoints of a constructed clip (docs/design.md §3, §4), at 20 fps.
     rows = feature_motion()
     out["features.motion"] = rows
     out["features.keypoints"] = keypoints(rows[:, :3], rows[:, 3:7], rows[:, 7:])
@@ -208,7 +208,7 @@ SELFTEST_KEYS = ("text.ids", "text.embedding", "rollout.")
 
 
 def add_selftest(model_dir: str, seed: int = 1234) -> str:
-    """Stores self-test vectors in a model folder (DESIGN 2.8): the prompts' embeddings and a
+    """Stores self-test vectors in a model folder (docs/design.md §8): the prompts' embeddings and a
     3-primitive rollout with injected noise, computed in float64 from the folder's float32 weights,
     and lists the file (with its digest) in the manifest. `pamor info --selftest` re-runs them."""
     import hashlib

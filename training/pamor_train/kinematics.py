@@ -1,7 +1,7 @@
-"""Batched, differentiable forward kinematics of the G1 and the 14 keypoints of DESIGN 2.3.
+"""Batched, differentiable forward kinematics of the G1 and the 14 keypoints of docs/design.md §3.
 
 The joint table is read from the vendored URDF (assets/g1/urdf/g1_29dof_rev_1_0.urdf); joints are
-in Unitree's order (DESIGN 2.1). Works on torch tensors of any dtype/device; numpy in, numpy out.
+in Unitree's order (docs/design.md §1). Works on torch tensors of any dtype/device; numpy in, numpy out.
 """
 from __future__ import annotations
 

@@ -1,4 +1,4 @@
-"""Transformer motion VAE (DESIGN 2.6): one 128-d latent per 10-frame window.
+"""Transformer motion VAE (docs/design.md §6): one 128-d latent per 10-frame window.
 
 Encoder tokens: [mu_token, logvar_token, Linear(69,d)(x_1..x_10)] + pos (12 x d), post-norm layers,
 mu = mu_out(out[0]), logvar = logvar_out(out[1]).
@@ -20,7 +20,7 @@ from .config import MVAEConfig
 from .transformer import make_layers, run_layers
 
 STD_FLOOR = 1e-3
-NUM_VA_CUES = 5  # s, bz, theta, speed, accel (DESIGN 2.5)
+NUM_VA_CUES = 5  # s, bz, theta, speed, accel (docs/design.md §5)
 
 
 class FeatureNorm(nn.Module):

@@ -1,4 +1,4 @@
-"""Latent diffusion prior (DESIGN 2.6): a pre-norm Transformer over [c, t, h1, h2, z_t].
+"""Latent diffusion prior (docs/design.md §6): a pre-norm Transformer over [c, t, h1, h2, z_t].
 
 c = cond_in(condition) (text: Linear(512, d); valence / arousal: Linear(1, d)), or the learned
 null_token when unconditional; t = time_out(SiLU(time_in(sinusoid(step)))) on the ORIGINAL step

@@ -1,6 +1,6 @@
 """Minimal safetensors reader/writer (pure Python + numpy).
 
-Layout written (the safetensors format, as fixed in DESIGN 2.8 / docs/weights-format.md):
+Layout written (the safetensors format, as fixed in docs/design.md §8, docs/weights-format.md):
   8 bytes   little-endian uint64 N = header length
   N bytes   UTF-8 JSON header, padded with spaces so that 8 + N is a multiple of 64
   data      raw little-endian tensors, back to back, no holes, ordered by element

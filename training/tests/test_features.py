@@ -1,4 +1,4 @@
-"""DESIGN 2.4 features: hand-worked values and encode -> decode round trip."""
+"""docs/design.md §4 features: hand-worked values and encode -> decode round trip."""
 import math
 import unittest
 

@@ -1,4 +1,4 @@
-// The five kinematic cues behind valence and arousal (DESIGN 2.5, paper eqs. 2-3), per frame, read
+// The five kinematic cues behind valence and arousal (docs/design.md §5, paper eqs. 2-3), per frame, read
 // off the 14 forward-kinematics keypoints.
 #pragma once
 

@@ -1,4 +1,4 @@
-// The valence-arousal labeller (DESIGN 2.5, paper eq. 4): per-frame labels in [-1, 1] from a clip's
+// The valence-arousal labeller (docs/design.md §5, paper eq. 4): per-frame labels in [-1, 1] from a clip's
 // cues and a model's VaStats, and per-primitive labels, the mean over each primitive's 8 future frames.
 //
 // Primitives tile a clip as windows of 10 frames (2 history + 8 future) from frame 0 with stride 8:
@@ -19,7 +19,7 @@
 
 namespace pamor::affect {
 
-/// History and future frames of a motion primitive, and the stride between primitives (DESIGN 2.1).
+/// History and future frames of a motion primitive, and the stride between primitives (docs/design.md §1).
 inline constexpr std::size_t kHistoryFrames = 2, kFutureFrames = 8, kPrimitiveStride = 8;
 static_assert(kHistoryFrames == kFirstCueFrame, "the history frames are the ones without cues");
 

@@ -1,4 +1,4 @@
-// The valence-arousal statistics (DESIGN 2.5): each cue's mean and standard deviation over all
+// The valence-arousal statistics (docs/design.md §5): each cue's mean and standard deviation over all
 // training frames, and the 10th/90th percentiles of the raw valence and arousal scores. They belong
 // to a model and ship with its weights; this header computes them and reads/writes their JSON form
 //   {"mean":{"s":..,"bz":..,"theta":..,"speed":..,"accel":..},"std":{...},"q_v":[q10,q90],"q_a":[q10,q90]}

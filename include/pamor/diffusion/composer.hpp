@@ -1,4 +1,4 @@
-// Composition of the three priors at every denoising step (DESIGN 2.7, paper eq. 5):
+// Composition of the three priors at every denoising step (docs/design.md §7, paper eq. 5):
 //   ẑ0 = ẑ_text^u + Σ_i λ_i (ẑ_i^c − ẑ_i^u),   i ∈ {text, valence, arousal}
 // Each prior runs its conditional and unconditional halves as one batch of 2. A prior whose λ is 0
 // (or that the model does not have) is not evaluated; the text prior's unconditional half is the

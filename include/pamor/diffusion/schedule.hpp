@@ -1,4 +1,4 @@
-// The respaced DDPM schedule (DESIGN 2.7): T = 100 training steps (cosine ᾱ stored with every
+// The respaced DDPM schedule (docs/design.md §7): T = 100 training steps (cosine ᾱ stored with every
 // prior), sampled at 10 steps {0, 11, ..., 99}. The respaced β' and the posterior coefficients are
 // recomputed from ᾱ in double precision:
 //   ᾱ'_k = ᾱ[s_k], ᾱ'_{-1} = 1, β'_k = 1 - ᾱ'_k / ᾱ'_{k-1}

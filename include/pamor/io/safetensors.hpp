@@ -1,4 +1,4 @@
-// Reading safetensors files (DESIGN 2.8): 8-byte little-endian header length N, N bytes of JSON
+// Reading safetensors files (docs/design.md §8): 8-byte little-endian header length N, N bytes of JSON
 // header, then the raw little-endian tensors.
 //
 //   auto file = pamor::io::SafeTensors::load("mvae.safetensors");

@@ -1,4 +1,4 @@
-// Forward kinematics of the G1 (g1_29dof_rev_1_0) and the 14 keypoints of DESIGN 2.3.
+// Forward kinematics of the G1 (g1_29dof_rev_1_0) and the 14 keypoints of docs/design.md §3.
 #pragma once
 
 #include <array>

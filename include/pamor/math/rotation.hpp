@@ -1,4 +1,4 @@
-// Rotation conventions of DESIGN 2.1: world Z-up, x forward; R = Rz(yaw) * Ry(pitch) * Rx(roll).
+// Rotation conventions of docs/design.md §1: world Z-up, x forward; R = Rz(yaw) * Ry(pitch) * Rx(roll).
 #pragma once
 
 #include <Eigen/Core>

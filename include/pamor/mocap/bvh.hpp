@@ -12,7 +12,7 @@
 // from those channels (BVH files such as Bandai's repeat the offset in every joint's position
 // channels; the root's are its world position).
 //
-// The project's frame is Z-up, x forward, metres (DESIGN 2.1). BvhImport states the file's
+// The project's frame is Z-up, x forward, metres (docs/design.md §1). BvhImport states the file's
 // frame: `unit_scale` multiplies lengths (0.01 for centimetres) and `up` names the file's up axis.
 // For a Y-up file the axes map as file +Z -> x (forward), file +X -> y (left), file +Y -> z (up),
 // a proper rotation, so a Y-up performer facing +Z (Bandai) faces +x. A Z-up file is taken as is

@@ -1,4 +1,4 @@
-// Compile-time architectures of the networks (DESIGN 2.6) and the checks that a weights file was
+// Compile-time architectures of the networks (docs/design.md §6) and the checks that a weights file was
 // written for the architecture this build was compiled for.
 //
 //   MotionArch<Width, FF, Heads, PriorLayers, MvaeLayers>   MVAE + priors

@@ -1,4 +1,4 @@
-// The motion VAE (DESIGN 2.6): one 128-d latent per 10-frame window (2 history + 8 future frames of
+// The motion VAE (docs/design.md §6): one 128-d latent per 10-frame window (2 history + 8 future frames of
 // normalised 69-d features). Only the decoder runs while generating; the encoder is here for
 // tools and for the parity tests.
 //

@@ -1,4 +1,4 @@
-// A diffusion prior (DESIGN 2.6): predicts the clean latent from the token sequence
+// A diffusion prior (docs/design.md §6): predicts the clean latent from the token sequence
 //   [c, t, h1, h2, z_t] + pos -> pre-norm layers -> final_norm -> latent_out(token 4)
 // c is cond_in(condition) (512-d text embedding or a scalar) or the learned null token; t is the
 // timestep MLP of the ORIGINAL step index; h1, h2 the normalised history frames; z_t the noisy

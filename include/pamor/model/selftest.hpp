@@ -1,4 +1,4 @@
-// A model folder's self-test (DESIGN 2.8): the vectors the training side stored with the weights
+// A model folder's self-test (docs/design.md §8): the vectors the training side stored with the weights
 // (`python3 -m pamor_train.golden --model DIR --selftest`) — the embeddings of a few prompts and a
 // 3-primitive rollout with injected noise, in float64 — re-run through this build's tokenizer,
 // text encoder, sampler and decoder. It says whether this machine, compiler and precision reproduce

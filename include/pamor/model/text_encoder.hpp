@@ -1,4 +1,4 @@
-// CLIP's text transformer (DESIGN 2.6): token ids -> unit 512-d embedding.
+// CLIP's text transformer (docs/design.md §6): token ids -> unit 512-d embedding.
 //   x = token_embedding[ids] + positional_embedding   (or token_embedding[token_map[ids]])
 //   x = CLIP residual blocks (pre-norm, causal mask, QuickGELU)
 //   e = ln_final(x[eot]) @ text_projection, then L2-normalised

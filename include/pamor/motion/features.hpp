@@ -1,4 +1,4 @@
-// The 69-d motion feature of DESIGN 2.4 (paper eq. 1), frame t from frames t and t-1:
+// The 69-d motion feature of docs/design.md §4 (paper eq. 1), frame t from frames t and t-1:
 //   [sin roll, cos roll, sin pitch, cos pitch, d_yaw, contact_L, contact_R, db_x, db_y, db_z,
 //    b_z, q (29), dq (29)]
 // with d_yaw wrapped to (-pi, pi], db the root displacement in the previous frame's heading frame

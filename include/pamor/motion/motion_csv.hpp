@@ -1,4 +1,4 @@
-// Motion CSV (DESIGN 2.2): no header, one frame per row, 36 columns: root x y z (m), root
+// Motion CSV (docs/design.md §2): no header, one frame per row, 36 columns: root x y z (m), root
 // quaternion x y z w, 29 joint angles (rad) in Unitree's order. The file carries no rate.
 #pragma once
 

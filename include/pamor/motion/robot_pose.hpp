@@ -1,4 +1,4 @@
-// One frame of G1 motion: what a motion CSV row holds (DESIGN 2.2).
+// One frame of G1 motion: what a motion CSV row holds (docs/design.md §2).
 #pragma once
 
 #include <array>

@@ -4,7 +4,7 @@
 //   timestep_embedding<Width>(step, out)                the sinusoidal embedding of a diffusion step
 //   TimestepMlp<Width>                                  Linear -> SiLU -> Linear applied to it
 //
-// The timestep embedding follows the project's convention (DESIGN 2.7: the network sees the ORIGINAL
+// The timestep embedding follows the project's convention (docs/design.md §7: the network sees the ORIGINAL
 // step index 0..99): half = Width/2, freq_i = exp(-ln(10000) i / half), emb = [cos(t freq), sin(t freq)].
 // It is evaluated in double and rounded to float at the end, as the PyTorch reference does
 // (training/pamor_train/prior.py), so both sides agree to the last bit in all but rare ties.

@@ -1,4 +1,4 @@
-// A fixed pool of worker threads for the neural core (DESIGN 2.9: multi-threading is optional and
+// A fixed pool of worker threads for the neural core (docs/design.md §9: multi-threading is optional and
 // bounded; a fixed pool created up front, nothing spawns per step).
 //
 //   nn::ThreadPool pool(2);                  // the caller + 1 worker thread, started here

@@ -1,5 +1,5 @@
 // IK targets for the G1 from a human skeleton (Bandai-Namco joint names): the 14 keypoints of
-// DESIGN 2.3 at the G1's proportions, and the orientations of pelvis, torso, feet and hands.
+// docs/design.md §3 at the G1's proportions, and the orientations of pelvis, torso, feet and hands.
 //
 // Scaling is per segment. The pelvis target is the human Hips position times one overall scale,
 // s = G1 leg length / human leg length (hip -> knee -> ankle, both at rest: the G1 at q = 0, the

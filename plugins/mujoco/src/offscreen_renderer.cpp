@@ -74,7 +74,7 @@ struct GlContext {
 };
 #endif
 
-// Keypoint pairs joined by a capsule (DESIGN 2.3 order).
+// Keypoint pairs joined by a capsule (docs/design.md §3 order).
 constexpr int kBones[13][2] = {{0, 1},  {0, 2},  {0, 3},  {2, 4},  {3, 5},   {4, 6},  {5, 7},
                                {1, 8},  {1, 9},  {8, 10}, {9, 11}, {10, 12}, {11, 13}};
 

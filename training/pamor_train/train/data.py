@@ -1,7 +1,7 @@
 """Training windows from the corpus: 69-d features of H + F = 10 feature frames (11 motion frames),
 their per-primitive valence-arousal label and action class.
 
-Feature frame f of a sequence comes from motion frames f and f+1 (DESIGN 2.4), so the feature window
+Feature frame f of a sequence comes from motion frames f and f+1 (docs/design.md §4), so the feature window
 starting at f covers motion frames f .. f+10 and its 8 future feature frames are motion frames
 f+3 .. f+10: exactly the future frames of the corpus window starting at motion frame f+1. That
 window's label (corpus window_va) is the feature window's label.

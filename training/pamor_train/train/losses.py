@@ -1,4 +1,4 @@
-"""The decoded-motion terms shared by the MVAE and the priors (DESIGN 2.6): forward-kinematic
+"""The decoded-motion terms shared by the MVAE and the priors (docs/design.md §6): forward-kinematic
 positions and temporal differences of future frames."""
 import torch
 

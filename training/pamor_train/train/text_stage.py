@@ -1,4 +1,4 @@
-"""The project's text encoder (CLIP's text-tower architecture, DESIGN 2.6), trained contrastively
+"""The project's text encoder (CLIP's text-tower architecture, docs/design.md §6), trained contrastively
 against motion: each step takes one window of every action class, one random paraphrase of each
 class's prompts, and pulls matching (text, motion) pairs together with a symmetric InfoNCE loss over
 the batch. The motion side is the frozen MVAE's posterior mean through a small head that is thrown

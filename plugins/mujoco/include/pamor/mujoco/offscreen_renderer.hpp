@@ -21,7 +21,7 @@ struct CameraView {
   std::array<double, 3> lookat{0.0, 0.0, 0.8};
 };
 
-/// The 14 keypoints of DESIGN 2.3 (x, y, z each, world frame), drawn as spheres joined by capsules.
+/// The 14 keypoints of docs/design.md §3 (x, y, z each, world frame), drawn as spheres joined by capsules.
 struct StickFigure {
   std::array<double, 42> points{};
   std::array<double, 3> offset{0.0, 0.0, 0.0};  ///< added to every point
