@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "pamor/math/rotation.hpp"
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 
 namespace affect_test {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 
 namespace pamor::test {
 

@@ -11,7 +11,7 @@
 #include "model_commands.hpp"
 #include "pamor/affect/va_stats.hpp"
 #include "pamor/generator.hpp"
-#include "pamor/model/selftest.hpp"
+#include "pamor/selftest.hpp"
 
 namespace pamor::cli {
 namespace info_detail {

@@ -10,7 +10,7 @@
 
 #include "pamor/kinematics/forward_kinematics.hpp"
 #include "pamor/math/rotation.hpp"
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 #include "pamor/util/error.hpp"
 
 namespace pamor::affect {

@@ -15,7 +15,7 @@
 
 #include "pamor/affect/cues.hpp"
 #include "pamor/affect/va_stats.hpp"
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 
 namespace pamor::affect {
 

@@ -20,20 +20,15 @@
 #include <cstdint>
 
 #include "pamor/diffusion/schedule.hpp"
+#include "pamor/model/guidance.hpp"
 #include "pamor/model/prior.hpp"
 
 namespace pamor::diffusion {
 
 using model::kLatentDim;
 
-/// Guidance weights λ and the variants, settable at run time.
-struct Guidance {
-  float text = 5.0f;
-  float valence = 2.0f;
-  float arousal = 2.0f;
-  int affect_steps = int(kSampleSteps);  ///< 1..10: the valence/arousal terms apply on the first this many steps
-  float rescale = 0.0f;                  ///< φ in [0, 1]: guidance rescaling (0: off)
-};
+/// Guidance weights λ and the variants (model/guidance.hpp: a model folder carries the defaults).
+using model::Guidance;
 
 /// Whether the valence and arousal terms apply at respaced step k (9 = the noisiest).
 inline bool affect_applies(const Guidance& g, std::size_t k) noexcept {

@@ -5,7 +5,7 @@
 #include <cstddef>
 
 #include "pamor/math/rotation.hpp"
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 #include "pamor/robot/g1_model.hpp"
 
 namespace pamor {

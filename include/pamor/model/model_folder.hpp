@@ -4,18 +4,22 @@
 // (pamor::io::SafeTensors) and the priors' shared schedule. Errors name the file.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "pamor/affect/va_stats.hpp"
-#include "pamor/diffusion/composer.hpp"
 #include "pamor/io/json.hpp"
 #include "pamor/io/safetensors.hpp"
 #include "pamor/model/architecture.hpp"
+#include "pamor/model/guidance.hpp"
+#include "pamor/model/schedule.hpp"
 #include "pamor/robot/g1_model.hpp"
 #include "pamor/util/sha256.hpp"
 
@@ -31,7 +35,7 @@ struct ModelFolder {
   std::string dir;
   std::string preset;                       ///< manifest "preset"
   std::string source;                       ///< manifest "source" (how it was made)
-  diffusion::Guidance default_guidance;     ///< manifest diffusion.guidance
+  Guidance default_guidance;                ///< manifest diffusion.guidance
   std::size_t context = 77;                 ///< tokenizer context length
   io::SafeTensors mvae, text_encoder, prior_text;
   std::optional<io::SafeTensors> prior_valence, prior_arousal;
@@ -85,7 +89,7 @@ struct ModelFolder {
     f.default_guidance.text = float(number_in(g, "text", 0, 100, manifest_path));
     f.default_guidance.valence = float(number_in(g, "valence", 0, 100, manifest_path));
     f.default_guidance.arousal = float(number_in(g, "arousal", 0, 100, manifest_path));
-    // The composer's variants (diffusion/composer.hpp) are optional: absent, the defaults.
+    // The composer's variants (model/guidance.hpp) are optional: absent, the defaults.
     if (const json::Value* v = g.find("affect_steps")) {
       if (!v->is_number() || v->as_number() != std::floor(v->as_number()) || !(v->as_number() >= 1 && v->as_number() <= double(kSampleSteps)))
         throw fail("diffusion.guidance.affect_steps must be a whole number in [1, " + std::to_string(kSampleSteps) + "]");
@@ -126,7 +130,7 @@ struct ModelFolder {
   }
 
   /// The respaced schedule, checked to be the same in every prior.
-  diffusion::RespacedSchedule schedule() const {
+  RespacedSchedule schedule() const {
     const auto base = prior_text.tensor<double>("diffusion.alphas_cumprod");
     for (const auto* p : {prior_valence ? &*prior_valence : nullptr, prior_arousal ? &*prior_arousal : nullptr}) {
       if (!p) continue;
@@ -134,7 +138,7 @@ struct ModelFolder {
       if (other.numel != base.numel || !std::equal(base.data, base.data + base.numel, other.data))
         throw Error(p->source() + ": diffusion.alphas_cumprod differs from " + prior_text.source() + "'s");
     }
-    return diffusion::RespacedSchedule::from_alphas_cumprod(base.data, base.numel, prior_text.source());
+    return RespacedSchedule::from_alphas_cumprod(base.data, base.numel, prior_text.source());
   }
 
  private:

@@ -14,7 +14,7 @@
 #include <cmath>
 #include <cstddef>
 
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 
 namespace pamor {
 

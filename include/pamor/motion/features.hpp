@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "pamor/kinematics/forward_kinematics.hpp"
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 #include "pamor/util/error.hpp"
 
 namespace pamor {

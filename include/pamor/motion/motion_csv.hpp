@@ -5,7 +5,7 @@
 #include <string>
 
 #include "pamor/io/numeric_csv.hpp"
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 
 namespace pamor {
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 #include "pamor/util/error.hpp"
 
 namespace pamor {

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 #include "pamor/util/error.hpp"
 
 struct mjModel_;

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "pamor/mujoco/image.hpp"
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 
 namespace pamor::mujoco {
 

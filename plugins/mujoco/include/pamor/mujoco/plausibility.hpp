@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "pamor/mujoco/kinematic_model.hpp"
-#include "pamor/motion/robot_pose.hpp"
+#include "pamor/robot/robot_pose.hpp"
 
 namespace pamor::mujoco {
 
