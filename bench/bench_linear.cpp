@@ -1,4 +1,4 @@
-// Micro-benchmark of the Linear kernel (include/pamor/nn/linear_kernel.hpp) at the paper's sizes,
+// Micro-benchmark of the Linear kernel (include/pamor/nn/detail/linear_kernel.hpp) at the paper's sizes,
 // 10 input rows (a prior's cond + uncond batch), fp32 / bf16 / int8 weights, against the machine's
 // read bandwidth measured in the same run. Not a test: it prints min / median / max.
 //

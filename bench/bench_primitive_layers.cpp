@@ -17,7 +17,7 @@
 #include <memory>
 #include <vector>
 
-#include "pamor/nn/linear_panels_avx512.hpp"
+#include "pamor/nn/detail/linear_panels_avx512.hpp"
 #include "pamor/nn/transformer_layer.hpp"
 
 namespace {

@@ -1,8 +1,8 @@
 #!/usr/bin/python3
 """Generates the Unicode and HTML tables of the C++ text tokenizer from Python itself.
 
-  include/pamor/text/unicode_tables.hpp  character classes and lower-casing
-  include/pamor/text/html_entities.hpp   what html.unescape() knows
+  include/pamor/text/detail/unicode_tables.hpp  character classes and lower-casing
+  include/pamor/text/detail/html_entities.hpp   what html.unescape() knows
 
 The reference is training/pamor_train/tokenizer.py, which cleans text with Python's str methods
 and `re`, and pre-tokenises with the third-party `regex` module (flag IGNORECASE). The two carry
@@ -35,7 +35,7 @@ except ImportError:
     sys.exit(77)
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
-OUT_DIR = os.path.join(ROOT, "include", "pamor", "text")
+OUT_DIR = os.path.join(ROOT, "include", "pamor", "text", "detail")
 MAX_CP = 0x110000
 CODE_POINTS = [cp for cp in range(MAX_CP) if not 0xD800 <= cp <= 0xDFFF]
 

@@ -13,7 +13,7 @@
 #include <cstddef>
 #include <string>
 
-#include "pamor/nn/linear_kernel.hpp"
+#include "pamor/nn/detail/linear_kernel.hpp"
 #include "pamor/nn/matrix.hpp"
 #include "pamor/util/error.hpp"
 

@@ -24,7 +24,7 @@
 #include "pamor/nn/attention.hpp"
 #include "pamor/nn/layer_norm.hpp"
 #include "pamor/nn/linear.hpp"
-#include "pamor/nn/linear_panels_avx512.hpp"
+#include "pamor/nn/detail/linear_panels_avx512.hpp"
 #include "pamor/nn/transformer_layer.hpp"
 
 namespace pamor::nn {

@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "pamor/text/unicode.hpp"
+#include "pamor/text/detail/unicode.hpp"
 
 namespace pamor::text {
 

@@ -17,8 +17,8 @@
 #include <string>
 #include <string_view>
 
-#include "pamor/text/html_entities.hpp"
-#include "pamor/text/unicode.hpp"
+#include "pamor/text/detail/html_entities.hpp"
+#include "pamor/text/detail/unicode.hpp"
 
 namespace pamor::text {
 

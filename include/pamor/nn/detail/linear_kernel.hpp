@@ -41,10 +41,10 @@
 #include <cstring>
 #include <type_traits>
 
-#include "pamor/nn/lane_sums_avx512.hpp"
-#include "pamor/nn/linear_kernel_avx512.hpp"
-#include "pamor/nn/linear_panels_avx512.hpp"
-#include "pamor/nn/linear_split.hpp"
+#include "pamor/nn/detail/lane_sums_avx512.hpp"
+#include "pamor/nn/detail/linear_kernel_avx512.hpp"
+#include "pamor/nn/detail/linear_panels_avx512.hpp"
+#include "pamor/nn/detail/linear_split.hpp"
 #include "pamor/nn/linear_weights.hpp"
 #include "pamor/nn/simd.hpp"
 #include "pamor/nn/thread_pool.hpp"

@@ -38,8 +38,8 @@
 #include <type_traits>
 #include <vector>
 
-#include "pamor/nn/linear_kernel_avx512.hpp"
-#include "pamor/nn/linear_split.hpp"
+#include "pamor/nn/detail/linear_kernel_avx512.hpp"
+#include "pamor/nn/detail/linear_split.hpp"
 #include "pamor/nn/linear_weights.hpp"
 
 #if defined(PAMOR_NN_KERNELS512) && (defined(__GNUC__) || defined(__clang__))

@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "pamor/text/unicode_tables.hpp"
+#include "pamor/text/detail/unicode_tables.hpp"
 
 namespace pamor::text {
 

@@ -40,8 +40,8 @@
 #include <limits>
 #include <type_traits>
 
-#include "pamor/nn/lane_sums_avx512.hpp"
-#include "pamor/nn/linear_split.hpp"
+#include "pamor/nn/detail/lane_sums_avx512.hpp"
+#include "pamor/nn/detail/linear_split.hpp"
 #include "pamor/nn/linear_weights.hpp"
 
 // PAMOR_NN_PORTABLE_ONLY (defined before the include) keeps every format on the portable kernel,
