@@ -7,12 +7,19 @@
 # the target and NEON is part of aarch64's baseline.
 #
 #   include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
-#   pamor_target_simd(<target>)
+#   pamor_target_simd(<target> [PUBLIC])
+#
+# PUBLIC hands the flags on to whatever links the target (pamor::generator_presets: the layout of
+# the Generator it compiles depends on them).
 include_guard(GLOBAL)
 
 option(PAMOR_NATIVE "Compile the neural core for this machine's CPU (-march=native on x86)" ON)
 
 function(pamor_target_simd target)
+  set(scope PRIVATE)
+  if(ARGV1 STREQUAL "PUBLIC")
+    set(scope PUBLIC)
+  endif()
   if(NOT PAMOR_NATIVE OR CMAKE_CROSSCOMPILING)
     return()
   endif()
@@ -26,6 +33,6 @@ function(pamor_target_simd target)
   if(type STREQUAL "INTERFACE_LIBRARY")
     target_compile_options(${target} INTERFACE -march=native)
   else()
-    target_compile_options(${target} PRIVATE -march=native)
+    target_compile_options(${target} ${scope} -march=native)
   endif()
 endfunction()

@@ -1,20 +1,6 @@
 # Core tests (GoogleTest). Each topic lives in its own folder with its own CMakeLists.txt and adds
-# its executables with pamor_add_test().
-find_package(GTest REQUIRED)
-include(GoogleTest)
-
-set(PAMOR_TEST_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/data")
-find_program(PAMOR_PYTHON NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
-
-# pamor_add_test(<name> <sources...>): a gtest executable against pamor::core, registered with ctest.
-function(pamor_add_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE pamor::core GTest::gtest_main)
-  target_compile_definitions(${name} PRIVATE
-    PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}" PAMOR_TEST_DATA_DIR="${PAMOR_TEST_DATA_DIR}")
-  pamor_target_warnings(${name})
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
-endfunction()
+# its executables with pamor_add_test(), its Python-backed tests with pamor_add_python_test()
+# (cmake/PamorTesting.cmake, included by the top level; PAMOR_PYTHON names the Python).
 
 # PAMOR_TEST_TOPICS (e.g. "motion;nn") limits the build to some topic folders while working.
 set(PAMOR_TEST_TOPICS "" CACHE STRING "Test topic folders to build (empty: all)")

@@ -1,5 +1,6 @@
 # The `pamor` command-line program: one file per command; the model commands are instantiated once
-# per preset in pamor/preset_<name>.cpp (pamor/model_commands.hpp).
+# per preset in pamor/preset_<name>.cpp (pamor/model_commands.hpp), against the Generator compiled
+# once per preset in src/ (below).
 add_executable(pamor
   pamor/main.cpp
   pamor/cmd_fk.cpp
@@ -15,6 +16,15 @@ add_executable(pamor
   pamor/cmd_quantize.cpp
   pamor/cmd_retarget.cpp)
 target_link_libraries(pamor PRIVATE pamor::core)
+# The Generator of each preset is compiled once, in src/generator_preset_<name>.cpp: linked from
+# pamor::generator_presets, or (PAMOR_BUILD_PRESETS=OFF) compiled into the tool itself; the
+# preset_<name>.cpp files above declare them extern (pamor/generator_presets.hpp).
+if(TARGET pamor_generator_presets)
+  target_link_libraries(pamor PRIVATE pamor::generator_presets)
+else()
+  target_sources(pamor PRIVATE ${PROJECT_SOURCE_DIR}/src/generator_preset_small.cpp
+    ${PROJECT_SOURCE_DIR}/src/generator_preset_paper.cpp ${PROJECT_SOURCE_DIR}/src/generator_preset_tiny.cpp)
+endif()
 # check/render need the MuJoCo plugin (render also its GL back end); without it they say so.
 if(TARGET pamor_mujoco)
   target_sources(pamor PRIVATE pamor/cmd_check.cpp)
@@ -31,3 +41,4 @@ pamor_target_warnings(pamor)
 target_compile_definitions(pamor PRIVATE PAMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 pamor_target_simd(pamor)
 install(TARGETS pamor RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+pamor_install_requires_built(pamor)

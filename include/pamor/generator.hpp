@@ -182,10 +182,7 @@ template <class Preset> class Generator {
   }
 
   /// Generates the next primitive. Real-time: no allocation, no locks, no exceptions.
-  const Primitive& next() noexcept {
-    return next_with_noise([this](std::size_t, float* eps) { rng_.fill_normal(eps, model::kLatentDim); },
-                           [this](float* z) { rng_.fill_normal(z, model::kLatentDim); });
-  }
+  const Primitive& next() noexcept;  // defined below the class
 
   /// As next(), with the initial latent and each step's noise supplied (golden tests).
   template <class StepNoise, class InitialNoise>
@@ -315,5 +312,14 @@ template <class Preset> class Generator {
   bool strict_prompts_ = false;
   Primitive primitive_;
 };
+
+// Defined outside the class, so not implicitly inline: where pamor/generator_presets.hpp declares
+// a preset's Generator an explicit instantiation (extern template), a translation unit that calls
+// next() does not instantiate the networks behind it; pamor::generator_presets holds them, compiled
+// once.
+template <class Preset> const Primitive& Generator<Preset>::next() noexcept {
+  return next_with_noise([this](std::size_t, float* eps) { rng_.fill_normal(eps, model::kLatentDim); },
+                         [this](float* z) { rng_.fill_normal(z, model::kLatentDim); });
+}
 
 }  // namespace pamor

@@ -1,78 +1,49 @@
 # pamor::mujoco: the G1 in MuJoCo (kinematic replay; simulation and rendering build on it).
 include(PamorFindMujoco)
 if(NOT mujoco_FOUND)
-  message(STATUS "pamor: plugin 'mujoco' skipped: MuJoCo not found (apt-get install libmujoco-dev)")
+  pamor_skip_plugin(mujoco "MuJoCo not found (apt-get install libmujoco-dev)")
   return()
 endif()
-
-add_library(pamor_mujoco src/kinematic_model.cpp src/plausibility.cpp)
-add_library(pamor::mujoco ALIAS pamor_mujoco)
-set_target_properties(pamor_mujoco PROPERTIES EXPORT_NAME mujoco)
-target_include_directories(pamor_mujoco PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(pamor_mujoco PUBLIC pamor::core mujoco::mujoco)
-pamor_target_warnings(pamor_mujoco)
-install(DIRECTORY include/pamor DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
-install(TARGETS pamor_mujoco EXPORT pamorMujocoTargets)
-install(EXPORT pamorMujocoTargets NAMESPACE pamor:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
 
 # pamor::mujoco_render: offscreen rendering and PNG files, only where a GL back end and libpng exist.
 include(PamorFindOffscreenGL)
 find_package(PNG QUIET)
 set(PAMOR_MUJOCO_RENDER_GL "")
 if(PAMOR_OFFSCREEN_GL AND TARGET PNG::PNG)
-  add_library(pamor_mujoco_render src/offscreen_renderer.cpp src/image.cpp)
-  add_library(pamor::mujoco_render ALIAS pamor_mujoco_render)
-  set_target_properties(pamor_mujoco_render PROPERTIES EXPORT_NAME mujoco_render)
-  target_link_libraries(pamor_mujoco_render PUBLIC pamor::mujoco PRIVATE PNG::PNG pamor_deps::offscreen_gl)
-  pamor_target_warnings(pamor_mujoco_render)
-  install(TARGETS pamor_mujoco_render EXPORT pamorMujocoTargets)
   set(PAMOR_MUJOCO_RENDER_GL ${PAMOR_OFFSCREEN_GL})
+endif()
+# What the installed package needs before it can define the component's targets.
+configure_file(pamor_mujocoDependencies.cmake.in pamor_mujocoDependencies.cmake @ONLY)
+
+pamor_add_plugin(mujoco
+  SOURCES src/kinematic_model.cpp src/plausibility.cpp
+  DEPENDS mujoco::mujoco
+  PACKAGE_DEPENDENCIES ${CMAKE_CURRENT_BINARY_DIR}/pamor_mujocoDependencies.cmake
+  TESTS tests/test_fk_vs_mujoco.cpp tests/test_plausibility.cpp)
+
+if(PAMOR_MUJOCO_RENDER_GL)
+  pamor_add_plugin_library(mujoco mujoco_render
+    SOURCES src/offscreen_renderer.cpp src/image.cpp
+    DEPENDS pamor::mujoco
+    PRIVATE_DEPENDS PNG::PNG pamor_deps::offscreen_gl)
   message(STATUS "pamor: MuJoCo renderer with ${PAMOR_OFFSCREEN_GL} and libpng")
 else()
   message(STATUS "pamor: MuJoCo renderer skipped: needs EGL (libegl-dev libegl-mesa0 libgl1-mesa-dri) or OSMesa "
                  "(libosmesa6-dev), and libpng-dev")
 endif()
-set(PAMOR_MUJOCO_RENDER_GL "${PAMOR_MUJOCO_RENDER_GL}" PARENT_SCOPE)
-
-list(APPEND PAMOR_ENABLED_PLUGINS mujoco)
-set(PAMOR_ENABLED_PLUGINS "${PAMOR_ENABLED_PLUGINS}" PARENT_SCOPE)
 
 if(PAMOR_BUILD_TESTS)
-  find_package(GTest REQUIRED)
-  add_executable(test_mujoco_kinematics tests/test_fk_vs_mujoco.cpp)
-  target_link_libraries(test_mujoco_kinematics PRIVATE pamor::mujoco GTest::gtest_main)
-  target_compile_definitions(test_mujoco_kinematics PRIVATE PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
-  pamor_target_warnings(test_mujoco_kinematics)
-  include(GoogleTest)
-  gtest_discover_tests(test_mujoco_kinematics)
-
-  add_executable(test_mujoco_plausibility tests/test_plausibility.cpp)
-  target_link_libraries(test_mujoco_plausibility PRIVATE pamor::mujoco GTest::gtest_main)
-  target_compile_definitions(test_mujoco_plausibility PRIVATE PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
-  pamor_target_warnings(test_mujoco_plausibility)
-  gtest_discover_tests(test_mujoco_plausibility)
-
   if(TARGET pamor_mujoco_render)
-    add_executable(test_mujoco_render tests/test_render.cpp)
-    target_link_libraries(test_mujoco_render PRIVATE pamor::mujoco_render GTest::gtest_main)
-    target_compile_definitions(test_mujoco_render PRIVATE PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
-    pamor_target_warnings(test_mujoco_render)
-    gtest_discover_tests(test_mujoco_render DISCOVERY_TIMEOUT 60)
+    pamor_add_test(test_mujoco_render tests/test_render.cpp LIBRARIES pamor::mujoco_render)
   endif()
-
   # pamor check / render: the tool is defined after the plugins, so refer to it by generator expression.
   if(PAMOR_BUILD_TOOLS)
-    add_executable(test_mujoco_cli tests/test_cli_mujoco.cpp)
-    target_link_libraries(test_mujoco_cli PRIVATE pamor::mujoco GTest::gtest_main)
-    target_compile_definitions(test_mujoco_cli PRIVATE PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}" PAMOR_EXE="$<TARGET_FILE:pamor>")
+    pamor_add_test(test_mujoco_cli tests/test_cli_mujoco.cpp LIBRARIES pamor::mujoco)
+    target_compile_definitions(test_mujoco_cli PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>")
     if(TARGET pamor_mujoco_render)
       target_link_libraries(test_mujoco_cli PRIVATE pamor::mujoco_render)
       target_compile_definitions(test_mujoco_cli PRIVATE PAMOR_TEST_RENDER=1)
     endif()
     add_dependencies(test_mujoco_cli pamor)
-    pamor_target_warnings(test_mujoco_cli)
-    gtest_discover_tests(test_mujoco_cli)
   endif()
 endif()

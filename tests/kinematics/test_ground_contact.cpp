@@ -101,7 +101,7 @@ TEST(GroundContact, BentKneesAndLeaningTorso) {
 // retargeter's checks use the Python and C++ versions respectively.
 TEST(GroundContact, MatchesThePythonReference) {
 #ifndef PAMOR_PYTHON
-  GTEST_SKIP() << "no /usr/bin/python3";
+  GTEST_SKIP() << PAMOR_PYTHON_MISSING;
 #else
   pamor::Motion m;
   m.fps = 20.0;

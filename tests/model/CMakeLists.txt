@@ -1,11 +1,24 @@
 # The C++ networks and sampler against the PyTorch reference: golden vectors are produced by
 # training/pamor_train/golden.py at test time (a ctest fixture), from randomly initialised models in
 # which every parameter has its own values, then compared block by block and over a rollout.
-if(NOT PAMOR_PYTHON)
-  message(STATUS "pamor: no /usr/bin/python3: model parity tests not registered")
+set(golden_dir ${CMAKE_CURRENT_BINARY_DIR}/golden)
+set(shipped_small ${PROJECT_SOURCE_DIR}/weights/pamor-small)
+if(TARGET pamor)
+  add_test(NAME weights_small_selftest COMMAND pamor info --model ${shipped_small} --selftest)
+endif()
+
+# Everything below needs the PyTorch reference (its golden vectors, or it runs it): without it,
+# each test is registered as skipped, with the reason.
+pamor_python_missing(_why ${PAMOR_PYTHON_REFERENCE_MODULES})
+if(_why)
+  foreach(test model_golden_tiny model_golden_small model_golden_tiny_compact model_golden_paper_step model_golden_clip
+               test_model_parity test_generator test_precision test_precision_portable model_selftest_tiny
+               test_generate_cli weights_small_reference)
+    pamor_add_skipped_test(${test} "${_why}: needs the PyTorch reference (-DPAMOR_PYTHON=<python>)")
+  endforeach()
   return()
 endif()
-set(golden_dir ${CMAKE_CURRENT_BINARY_DIR}/golden)
+
 foreach(preset tiny small)
   add_test(NAME model_golden_${preset}
     COMMAND ${PAMOR_PYTHON} -m pamor_train.golden --preset ${preset} --random-seed 5
@@ -91,12 +104,8 @@ endif()
 # the PyTorch reference from the folder's weights (so they are PyTorch's output for exactly these
 # weights), and the C++ core reproduces them (`pamor info --selftest`: prompt embeddings and a
 # 3-primitive rollout with injected noise).
-set(shipped_small ${PROJECT_SOURCE_DIR}/weights/pamor-small)
 add_test(NAME weights_small_reference
   COMMAND ${PAMOR_PYTHON} -m pamor_train.golden --model ${shipped_small} --check-selftest
   WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}/training)
 set_tests_properties(weights_small_reference PROPERTIES
   ENVIRONMENT "OMP_NUM_THREADS=1;PYTHONDONTWRITEBYTECODE=1" TIMEOUT 600)
-if(TARGET pamor)
-  add_test(NAME weights_small_selftest COMMAND pamor info --model ${shipped_small} --selftest)
-endif()

@@ -20,7 +20,7 @@
 #include "generate_jobs.hpp"
 #include "model_commands.hpp"
 #include "pamor/affect/va_labeller.hpp"
-#include "pamor/generator.hpp"
+#include "pamor/generator_presets.hpp"  // Generator<the shipped presets>: compiled once, in src/
 #include "pamor/io/json.hpp"
 #include "pamor/io/numeric_csv.hpp"
 #include "pamor/motion/motion_csv.hpp"

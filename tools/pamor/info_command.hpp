@@ -10,7 +10,7 @@
 #include "args.hpp"
 #include "model_commands.hpp"
 #include "pamor/affect/va_stats.hpp"
-#include "pamor/generator.hpp"
+#include "pamor/generator_presets.hpp"  // Generator<the shipped presets>: compiled once, in src/
 #include "pamor/selftest.hpp"
 
 namespace pamor::cli {

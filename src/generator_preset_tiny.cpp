@@ -1,0 +1,9 @@
+// pamor::Generator<model::TinyPreset>, compiled once for the library pamor::generator_presets
+// (include/pamor/generator_presets.hpp). One preset per file, so the three build in parallel.
+#include "pamor/generator_presets.hpp"
+
+namespace pamor {
+
+template class Generator<model::TinyPreset>;
+
+}  // namespace pamor
