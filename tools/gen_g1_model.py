@@ -6,21 +6,13 @@ Usage: /usr/bin/python3 tools/gen_g1_model.py assets/g1/urdf/g1_29dof_rev_1_0.ur
 The generated header is committed; rerun this only when the URDF changes. Only the kinematic tree
 that reaches the 29 actuated joints is emitted; fixed leaf links (camera, IMU, hands) are left out.
 """
+import os
 import sys
 import xml.etree.ElementTree as ET
 
-# Unitree's joint order (DDS motor index = MJCF actuator order), docs/design.md §1.
-JOINT_ORDER = [
-    "left_hip_pitch_joint", "left_hip_roll_joint", "left_hip_yaw_joint", "left_knee_joint",
-    "left_ankle_pitch_joint", "left_ankle_roll_joint",
-    "right_hip_pitch_joint", "right_hip_roll_joint", "right_hip_yaw_joint", "right_knee_joint",
-    "right_ankle_pitch_joint", "right_ankle_roll_joint",
-    "waist_yaw_joint", "waist_roll_joint", "waist_pitch_joint",
-    "left_shoulder_pitch_joint", "left_shoulder_roll_joint", "left_shoulder_yaw_joint",
-    "left_elbow_joint", "left_wrist_roll_joint", "left_wrist_pitch_joint", "left_wrist_yaw_joint",
-    "right_shoulder_pitch_joint", "right_shoulder_roll_joint", "right_shoulder_yaw_joint",
-    "right_elbow_joint", "right_wrist_roll_joint", "right_wrist_pitch_joint", "right_wrist_yaw_joint",
-]
+# Unitree's joint order (docs/design.md §1): the one list, shared with the training code.
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "training"))
+from pamor_train.g1_joints import JOINT_ORDER  # noqa: E402  (plain Python, no numpy / torch)
 
 
 def vec(s):

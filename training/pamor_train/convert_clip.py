@@ -96,39 +96,10 @@ def _is_torchscript(path: str) -> bool:
     return any(n.endswith("/constants.pkl") for n in names) or any("/code/" in n for n in names)
 
 
-def _read_safetensors(path: str, keep) -> Dict[str, np.ndarray]:
+def _read_safetensors(path: str, keep) -> Dict[str, Optional[np.ndarray]]:
     """Reads only the tensors whose name passes `keep` (a full CLIPModel file holds the vision tower
-    too). Works on files written by others: any key order, header not padded."""
-    header, data_start = safetensors_io.read_header(path)
-    header.pop("__metadata__", None)
-    size = os.path.getsize(path)
-    dtypes = {"F64": "<f8", "F32": "<f4", "F16": "<f2", "BF16": "<u2", "I64": "<i8", "I32": "<i4",
-              "I8": "i1", "U8": "u1"}
-    out: Dict[str, np.ndarray] = {}
-    with open(path, "rb") as f:
-        for name, info in header.items():
-            try:
-                tag = info["dtype"]
-                shape = tuple(int(s) for s in info["shape"])
-                begin, end = (int(v) for v in info["data_offsets"])
-            except (KeyError, TypeError, ValueError):
-                raise ConversionError(f"{path}: tensor '{name}' has a malformed header entry") from None
-            if not keep(name):
-                out[name] = None  # present, not read
-                continue
-            if tag not in dtypes:
-                raise ConversionError(f"{path}: tensor '{name}' has unsupported dtype {tag}")
-            dt = np.dtype(dtypes[tag])
-            count = int(np.prod(shape, dtype=np.int64)) if shape else 1
-            if begin < 0 or end - begin != count * dt.itemsize or data_start + end > size:
-                raise ConversionError(f"{path}: tensor '{name}' offsets [{begin}, {end}) do not match "
-                                      f"shape {list(shape)} {tag} or run past the end of the file")
-            f.seek(data_start + begin)
-            arr = np.frombuffer(f.read(end - begin), dtype=dt, count=count).reshape(shape)
-            if tag == "BF16":
-                arr = safetensors_io.bf16_bits_to_f32(arr)
-            out[name] = arr
-    return out
+    too; those map to None), bf16 widened to float32."""
+    return safetensors_io.load(path, keep=keep, bf16_as_f32=True)[0]
 
 
 def _keep_text(name: str) -> bool:

@@ -14,22 +14,11 @@ from typing import List, Tuple
 import numpy as np
 import torch
 
+from .g1_joints import JOINT_ORDER, NUM_JOINTS  # the one joint list (re-exported)
+
 DEFAULT_URDF = os.path.normpath(
     os.path.join(os.path.dirname(__file__), "..", "..", "assets", "g1", "urdf", "g1_29dof_rev_1_0.urdf")
 )
-
-JOINT_ORDER = (
-    "left_hip_pitch_joint", "left_hip_roll_joint", "left_hip_yaw_joint", "left_knee_joint",
-    "left_ankle_pitch_joint", "left_ankle_roll_joint",
-    "right_hip_pitch_joint", "right_hip_roll_joint", "right_hip_yaw_joint", "right_knee_joint",
-    "right_ankle_pitch_joint", "right_ankle_roll_joint",
-    "waist_yaw_joint", "waist_roll_joint", "waist_pitch_joint",
-    "left_shoulder_pitch_joint", "left_shoulder_roll_joint", "left_shoulder_yaw_joint",
-    "left_elbow_joint", "left_wrist_roll_joint", "left_wrist_pitch_joint", "left_wrist_yaw_joint",
-    "right_shoulder_pitch_joint", "right_shoulder_roll_joint", "right_shoulder_yaw_joint",
-    "right_elbow_joint", "right_wrist_roll_joint", "right_wrist_pitch_joint", "right_wrist_yaw_joint",
-)
-NUM_JOINTS = len(JOINT_ORDER)
 
 KEYPOINT_NAMES = (
     "pelvis", "chest", "left_hip", "right_hip", "left_knee", "right_knee", "left_ankle", "right_ankle",

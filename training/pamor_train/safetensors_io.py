@@ -15,7 +15,7 @@ import json
 import os
 import struct
 import uuid
-from typing import Any, Dict, Mapping, Tuple
+from typing import Any, Callable, Dict, Mapping, Optional, Tuple
 
 import numpy as np
 
@@ -153,35 +153,46 @@ def read_header(path: str) -> Tuple[Dict[str, Any], int]:
     return header, 8 + n
 
 
-def load(path: str) -> Tuple[Dict[str, np.ndarray], Dict[str, str]]:
+def load(path: str, keep: Callable[[str], bool] | None = None,
+         bf16_as_f32: bool = False) -> Tuple[Dict[str, Optional[np.ndarray]], Dict[str, str]]:
     """Reads a safetensors file -> (name -> numpy array, metadata).
 
-    BF16 tensors come back as np.uint16 bit patterns; use bf16_bits_to_f32 to widen them.
+    Reads files written by others too (any key order, header not padded). BF16 tensors come back
+    as np.uint16 bit patterns (bf16_bits_to_f32 widens them), or as float32 with bf16_as_f32.
+    With `keep`, only the tensors whose name passes it are read (and their dtype and offsets
+    checked); the others map to None, so a caller still sees every name (a full CLIPModel file
+    holds a vision tower the text converter skips).
     """
     path = os.fspath(path)
     header, data_start = read_header(path)
-    with open(path, "rb") as f:
-        f.seek(data_start)
-        data = f.read()
+    data_size = os.path.getsize(path) - data_start
     meta = header.pop("__metadata__", {}) or {}
     if not isinstance(meta, dict) or not all(isinstance(v, str) for v in meta.values()):
         raise SafetensorsError(f"{path}: __metadata__ must map strings to strings")
-    out: Dict[str, np.ndarray] = {}
-    for name, info in header.items():
-        try:
-            tag = info["dtype"]
-            shape = tuple(int(s) for s in info["shape"])
-            begin, end = (int(v) for v in info["data_offsets"])
-        except (KeyError, TypeError, ValueError):
-            raise SafetensorsError(f"{path}: tensor '{name}' has a malformed header entry") from None
-        if tag not in _DTYPES:
-            raise SafetensorsError(f"{path}: tensor '{name}' has unsupported dtype {tag}")
-        dtype, size = _DTYPES[tag]
-        count = int(np.prod(shape, dtype=np.int64)) if shape else 1
-        if end - begin != count * size or begin < 0 or end > len(data):
-            raise SafetensorsError(
-                f"{path}: tensor '{name}' offsets [{begin}, {end}) do not match shape {list(shape)} {tag} "
-                f"or exceed the data section ({len(data)} bytes)"
-            )
-        out[name] = np.frombuffer(data, dtype=dtype, count=count, offset=begin).reshape(shape).copy()
+    out: Dict[str, Optional[np.ndarray]] = {}
+    with open(path, "rb") as f:
+        for name, info in header.items():
+            try:
+                tag = info["dtype"]
+                shape = tuple(int(s) for s in info["shape"])
+                begin, end = (int(v) for v in info["data_offsets"])
+            except (KeyError, TypeError, ValueError):
+                raise SafetensorsError(f"{path}: tensor '{name}' has a malformed header entry") from None
+            if keep is not None and not keep(name):
+                out[name] = None  # present, not read
+                continue
+            if tag not in _DTYPES:
+                raise SafetensorsError(f"{path}: tensor '{name}' has unsupported dtype {tag}")
+            dtype, size = _DTYPES[tag]
+            count = int(np.prod(shape, dtype=np.int64)) if shape else 1
+            if end - begin != count * size or begin < 0 or end > data_size:
+                raise SafetensorsError(
+                    f"{path}: tensor '{name}' offsets [{begin}, {end}) do not match shape {list(shape)} {tag} "
+                    f"or exceed the data section ({data_size} bytes)"
+                )
+            buf = bytearray(end - begin)
+            f.seek(data_start + begin)
+            f.readinto(buf)
+            arr = np.frombuffer(buf, dtype=dtype, count=count).reshape(shape)
+            out[name] = bf16_bits_to_f32(arr) if bf16_as_f32 and tag == "BF16" else arr
     return out, dict(meta)
