@@ -7,6 +7,15 @@ if(TARGET pamor)
   add_test(NAME weights_small_selftest COMMAND pamor info --model ${shipped_small} --selftest)
 endif()
 
+# The compiled preset sizes (pamor/model/architecture.hpp) against the PyTorch reference's presets
+# (training/pamor_train/config.py): print_presets writes them as JSON, check_presets.py compares.
+add_executable(print_presets print_presets.cpp)
+target_link_libraries(print_presets PRIVATE pamor::core)
+pamor_target_warnings(print_presets)
+pamor_add_python_test(NAME model_presets_match_config  # standard library only
+  COMMAND ${PAMOR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_presets.py $<TARGET_FILE:print_presets>)
+set_tests_properties(model_presets_match_config PROPERTIES TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+
 # Everything below needs the PyTorch reference (its golden vectors, or it runs it): without it,
 # each test is registered as skipped, with the reason.
 pamor_python_missing(_why ${PAMOR_PYTHON_REFERENCE_MODULES})

@@ -95,6 +95,15 @@ class ModelConfig:
         return dataclasses.replace(self.prior, condition=condition)
 
 
+PRESETS = ("small", "paper", "tiny")
+
+# Architecture fields: a preset fixes them (and the C++ build compiles them in,
+# pamor/model/architecture.hpp), so a training config (training/configs/*.json) names a preset and
+# never sets them itself.
+SIZE_FIELDS = frozenset({"d_model", "ff", "heads", "layers", "width", "context", "latent", "features",
+                         "history", "future", "vocab", "embed_dim", "embedding_rows"})
+
+
 def preset(name: str) -> ModelConfig:
     if name == "small":
         return ModelConfig(
@@ -120,7 +129,24 @@ def preset(name: str) -> ModelConfig:
             # Real CLIP ViT-B/32 text tower.
             text_encoder=TextEncoderConfig(width=512, heads=8, layers=12),
         )
-    raise ValueError(f"unknown preset {name!r} (expected 'small', 'paper' or 'tiny')")
+    raise ValueError(f"unknown preset {name!r} (expected one of {', '.join(repr(p) for p in PRESETS)})")
+
+
+def training_preset(tc: Dict[str, Any], source: str) -> ModelConfig:
+    """The architecture a training config (the parsed JSON of training/configs/*.json) names.
+
+    The config holds the preset's name and training hyper-parameters only; a network size in it
+    (top level or in a stage section) is refused rather than silently ignored.
+    """
+    name = tc.get("preset")
+    if name not in PRESETS:
+        raise ValueError(f"{source}: 'preset' must be one of {list(PRESETS)}, got {name!r}")
+    sizes = sorted(k for k in tc if k in SIZE_FIELDS)
+    sizes += sorted(f"{s}.{k}" for s, v in tc.items() if isinstance(v, dict) for k in v if k in SIZE_FIELDS)
+    if sizes:
+        raise ValueError(f"{source}: network sizes come from the preset ({name!r}, pamor_train/config.py), "
+                         f"not the training config: remove {sizes}")
+    return preset(name)
 
 
 def to_dict(cfg: Any) -> Dict[str, Any]:

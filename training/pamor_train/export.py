@@ -251,7 +251,7 @@ def random_model(preset: str, seed: int) -> ModelBundle:
 
 def main(argv: Optional[list] = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--preset", default="small", choices=["small", "paper", "tiny"])
+    ap.add_argument("--preset", default="small", choices=C.PRESETS)
     ap.add_argument("--random-seed", type=int, required=True, help="write a randomly initialised model")
     ap.add_argument("--out", required=True, help="model folder to write")
     args = ap.parse_args(argv)

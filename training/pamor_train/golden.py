@@ -20,6 +20,7 @@ from typing import Dict
 import numpy as np
 import torch
 
+from . import config as C
 from . import safetensors_io
 from .diffusion import default_schedule
 from .export import export_model, load_model, random_model
@@ -258,7 +259,7 @@ def check_selftest(model_dir: str, tolerance: float = 1e-9) -> float:
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--model", help="model folder to read")
-    ap.add_argument("--preset", choices=["small", "paper", "tiny"], help="or: build a random model")
+    ap.add_argument("--preset", choices=C.PRESETS, help="or: build a random model")
     ap.add_argument("--random-seed", type=int, default=7)
     ap.add_argument("--model-out", help="with --preset: also export the random model here")
     ap.add_argument("--compact-text", action="store_true",

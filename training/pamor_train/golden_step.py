@@ -28,7 +28,7 @@ from .randomize import randomize_
 @torch.no_grad()
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--preset", choices=["small", "paper", "tiny"], default="paper")
+    ap.add_argument("--preset", choices=C.PRESETS, default="paper")
     ap.add_argument("--random-seed", type=int, default=11)
     ap.add_argument("--seed", type=int, default=4321, help="seed of the inputs and the injected noise")
     ap.add_argument("--out-dir", required=True)

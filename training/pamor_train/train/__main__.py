@@ -57,7 +57,7 @@ def main(argv=None) -> int:
     rank, world = common.dist_info()
     with open(a.config, encoding="utf-8") as f:
         tc = json.load(f)
-    cfg = C.preset(tc["preset"])
+    cfg = C.training_preset(tc, a.config)
     for k in ("mvae", "text", "prior"):
         tc[k]["seed"] = tc["seed"]
         tc[k]["steps"] = max(1, int(round(tc[k]["steps"] * a.steps_scale)))
