@@ -47,7 +47,7 @@ int main(int argc, char** argv) {
   gen->set_arousal(-0.6f);
   pamor::RobotPose<float> standing;  // zero joint angles, pelvis 0.793 m above the floor
   standing.root_pos = pamor::Vec3<float>(0.0f, 0.0f, 0.793f);
-  gen->reset(standing);
+  gen->reset(standing);  // a prompt and a start: gen->ready(); before that next() generates nothing
   pamor::RobotPose<float> last_good = standing;
 
   const int primitives = int(std::ceil(seconds / 0.4));
@@ -60,14 +60,14 @@ int main(int argc, char** argv) {
     const pamor::Primitive& p = gen->next();  // no allocation, no locks, no exceptions
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 
-    // Safety: never pass on a non-finite pose; hold the last good one instead.
-    bool ok = true;
+    // Safety: never pass on a pose that was not generated or is not finite; hold the last good one.
+    bool ok = p.generated();
     for (const auto& f : p.frames) ok = ok && finite_pose(f);
     if (ok) last_good = p.frames.back();
     if (Clock::now() > deadline) ++overruns;  // the next primitive was not ready in time
 
     std::printf("primitive %-3d arousal %+.1f  %5.1f ms  pelvis z %.3f m  %s\n", k, double(p.arousal), ms,
-                double(last_good.root_pos.z()), ok ? "ok" : "non-finite: holding the last good pose");
+                double(last_good.root_pos.z()), ok ? "ok" : "not generated or non-finite: holding the last good pose");
     if (realtime) std::this_thread::sleep_until(deadline);
     deadline += kPeriod;
   }

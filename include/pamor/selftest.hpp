@@ -106,7 +106,8 @@ SelftestResult run_selftest(Generator<Preset>& gen, const std::string& path, dou
     gen.set_valence(float(valence[p]));
     gen.set_arousal(float(arousal[p]));
     const double* ep = eps + p * K * kLatentDim;
-    const Primitive& out = gen.next_with_noise(
+    const Primitive& out = pamor::detail::GeneratorAccess::next_with_noise(
+        gen,
         [&](std::size_t k, float* o) {
           for (std::size_t i = 0; i < kLatentDim; ++i) o[i] = float(ep[k * kLatentDim + i]);
         },

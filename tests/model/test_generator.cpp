@@ -1,17 +1,20 @@
 // The Generator a robot loop drives: the whole pipeline (tokenizer, text encoder, composed
 // sampler, decoder, feature decoding) against the PyTorch rollout; no allocation per primitive;
-// determinism; safe clamping of live commands; and the loader's refusal of damaged model folders.
+// determinism; safe clamping of live commands; the lifecycle (nothing generated before a prompt and
+// a start) and the threading contract (docs/api.md); and the loader's refusal of damaged model folders.
 #define EIGEN_RUNTIME_NO_MALLOC
 #include "../support/counting_allocator.hpp"
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -70,7 +73,8 @@ template <class Preset> void golden_rollout(const char* preset) {
     gen->set_arousal(float(G("rollout.arousal")[p]));
     const double* eps = G("rollout.eps") + p * 10 * model::kLatentDim;
     const double* z_T = G("rollout.z_T") + p * model::kLatentDim;
-    const Primitive& out = gen->next_with_noise(
+    const Primitive& out = detail::GeneratorAccess::next_with_noise(
+        *gen,
         [&](std::size_t k, float* o) {
           for (std::size_t i = 0; i < model::kLatentDim; ++i) o[i] = float(eps[k * model::kLatentDim + i]);
         },
@@ -327,6 +331,212 @@ TEST(Generator, LiveCommandsAreClampedOrRefused) {
   EXPECT_THROW(gen->set_prompt(std::string("caf\xC3", 4)), Error);  // invalid UTF-8 is a clear error
 }
 
+// --- lifecycle and threading (docs/api.md) ------------------------------------------------------
+
+bool same_frames(const Primitive& a, const Primitive& b) {
+  for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
+    if (a.frames[r].root_pos != b.frames[r].root_pos || a.frames[r].root_rot.coeffs() != b.frames[r].root_rot.coeffs() ||
+        a.frames[r].q != b.frames[r].q)
+      return false;
+  }
+  return true;
+}
+
+bool holds(const Primitive& p, const RobotPose<float>& pose) {
+  for (const RobotPose<float>& f : p.frames)
+    if (f.root_pos != pose.root_pos || f.root_rot.coeffs() != pose.root_rot.coeffs() || f.q != pose.q) return false;
+  for (const FeatureFrame<float>& f : p.features)
+    for (float x : f)
+      if (x != 0.0f) return false;
+  return true;
+}
+
+// Until it has a prompt and a start, next() generates nothing: the status says what is missing and
+// the frames hold the start pose (the nominal standing pose before any reset); it allocates
+// nothing, draws no noise and leaves the rollout that follows as if it had not been called.
+TEST(GeneratorLifecycle, NextBeforeAPromptAndAStartGeneratesNothing) {
+  auto gen = open<model::TinyPreset>(model_dir("tiny"));
+  EXPECT_FALSE(gen->ready());
+  RobotPose<float> standing;
+  standing.root_pos = Vec3<float>(0.0f, 0.0f, 0.793f);
+  {
+    test::NoAllocationScope scope;
+    const Primitive& p = gen->next();
+    EXPECT_EQ(scope.count(), 0);
+    EXPECT_EQ(p.status, PrimitiveStatus::no_start_pose);
+    EXPECT_FALSE(p.generated());
+    EXPECT_EQ(p.index, 0u);
+    EXPECT_TRUE(holds(p, standing));
+  }
+  gen->set_prompt("walk");
+  EXPECT_FALSE(gen->ready());
+  EXPECT_EQ(gen->next().status, PrimitiveStatus::no_start_pose);
+
+  // The other order: a start first, then the frames hold that start.
+  auto other = open<model::TinyPreset>(model_dir("tiny"));
+  RobotPose<float> start;
+  start.root_pos = Vec3<float>(1.0f, -2.0f, 0.78f);
+  start.root_rot = Quat<float>(Eigen::AngleAxisf(0.5f, Vec3<float>::UnitZ()));
+  start.q[3] = 0.3f;
+  ASSERT_TRUE(other->reset(start));
+  EXPECT_FALSE(other->ready());
+  const Primitive& held = other->next();
+  EXPECT_EQ(held.status, PrimitiveStatus::no_prompt);
+  EXPECT_TRUE(holds(held, start));
+  other->next();
+
+  // Once ready, the rollout is bit for bit that of a generator that was never asked too early.
+  auto fresh = open<model::TinyPreset>(model_dir("tiny"));
+  for (auto* g : {gen.get(), other.get(), fresh.get()}) {
+    g->set_prompt("walk");
+    g->set_seed(5);
+    ASSERT_TRUE(g->reset(start));
+    EXPECT_TRUE(g->ready());
+  }
+  for (int k = 0; k < 2; ++k) {
+    const Primitive& a = gen->next();
+    const Primitive& b = other->next();
+    const Primitive& c = fresh->next();
+    EXPECT_EQ(a.status, PrimitiveStatus::generated);
+    EXPECT_TRUE(a.generated());
+    EXPECT_EQ(a.index, std::uint64_t(k));
+    EXPECT_TRUE(same_frames(a, c)) << k;
+    EXPECT_TRUE(same_frames(b, c)) << k;
+  }
+}
+
+// A start that is not a pose is refused and changes nothing: the generator stays as it was.
+TEST(GeneratorLifecycle, NonFiniteStartsAreRefused) {
+  auto gen = open<model::TinyPreset>(model_dir("tiny"));
+  gen->set_prompt("walk");
+  RobotPose<float> bad;
+  bad.q[7] = NAN;
+  EXPECT_FALSE(gen->reset(bad));
+  bad = RobotPose<float>{};
+  bad.root_rot = Quat<float>(0.0f, 0.0f, 0.0f, 0.0f);
+  EXPECT_FALSE(gen->reset(bad));
+  bad = RobotPose<float>{};
+  bad.root_pos.x() = INFINITY;
+  EXPECT_FALSE(gen->reset(bad));
+  FeatureFrame<float> h{};
+  h[feature::kCosRoll] = h[feature::kCosPitch] = 1.0f;
+  h[feature::kHeight] = 0.79f;
+  FeatureFrame<float> nan_frame = h;
+  nan_frame[20] = NAN;
+  EXPECT_FALSE(gen->reset_from_features(h, nan_frame, HeadingState<float>{}));
+  EXPECT_FALSE(gen->reset_from_features(h, h, HeadingState<float>{0.0f, NAN, 0.0f}));
+  EXPECT_FALSE(gen->ready());
+  EXPECT_EQ(gen->next().status, PrimitiveStatus::no_start_pose);
+
+  // A feature start holds the pose of its second frame at the given heading.
+  EXPECT_TRUE(gen->reset_from_features(h, h, HeadingState<float>{2.0f, 3.0f, 0.0f}));
+  EXPECT_TRUE(gen->ready());
+  auto fresh = open<model::TinyPreset>(model_dir("tiny"));
+  ASSERT_TRUE(fresh->reset_from_features(h, h, HeadingState<float>{2.0f, 3.0f, 0.0f}));
+  const Primitive& p = fresh->next();
+  EXPECT_EQ(p.status, PrimitiveStatus::no_prompt);
+  EXPECT_NEAR(p.frames[0].root_pos.x(), 2.0f, 1e-6f);
+  EXPECT_NEAR(p.frames[0].root_pos.y(), 3.0f, 1e-6f);
+  EXPECT_NEAR(p.frames[0].root_pos.z(), 0.79f, 1e-6f);
+}
+
+// Live commands: out of range is clamped, non-finite is refused with the previous value kept, and
+// the next primitive reports how many of each it saw since the one before.
+TEST(GeneratorLifecycle, LiveCommandsAreReportedInTheNextPrimitive) {
+  auto gen = open<model::TinyPreset>(model_dir("tiny"));
+  gen->set_prompt("walk");
+  gen->reset(RobotPose<float>{Vec3<float>(0.0f, 0.0f, 0.793f), Quat<float>::Identity(), {}});
+  EXPECT_TRUE(gen->set_valence(0.4f));
+  EXPECT_TRUE(gen->set_arousal(-0.2f));
+  const Primitive& a = gen->next();
+  EXPECT_EQ(a.clamped_commands, 0u);
+  EXPECT_EQ(a.refused_commands, 0u);
+  EXPECT_EQ(a.valence, 0.4f);
+  EXPECT_EQ(a.arousal, -0.2f);
+
+  EXPECT_FALSE(gen->set_valence(std::nanf("")));
+  EXPECT_FALSE(gen->set_arousal(-INFINITY));
+  EXPECT_TRUE(gen->set_valence(1.5f));
+  EXPECT_FALSE(gen->set_guidance({NAN, 2.0f, 2.0f}));
+  const Primitive& b = gen->next();
+  EXPECT_EQ(b.refused_commands, 3u);
+  EXPECT_EQ(b.clamped_commands, 1u);
+  EXPECT_EQ(b.valence, 1.0f);   // clamped
+  EXPECT_EQ(b.arousal, -0.2f);  // refused: the previous value
+  EXPECT_TRUE(b.generated());
+  for (const auto& f : b.frames) {
+    EXPECT_TRUE(f.root_pos.allFinite());
+    for (float q : f.q) EXPECT_TRUE(std::isfinite(q));
+  }
+
+  EXPECT_TRUE(gen->set_guidance({30.0f, 2.0f, 2.0f}));
+  EXPECT_TRUE(gen->set_arousal(-1.0f));  // in range: not counted
+  const Primitive& c = gen->next();
+  EXPECT_EQ(c.clamped_commands, 1u);
+  EXPECT_EQ(c.refused_commands, 0u);
+  const Primitive& d = gen->next();  // nothing since the previous one
+  EXPECT_EQ(d.clamped_commands, 0u);
+  EXPECT_EQ(d.refused_commands, 0u);
+}
+
+// The threading contract: encode_prompt() on a second thread while the control thread generates
+// (with a worker pool, so three threads run at once), the embeddings handed over through a
+// one-slot mailbox and applied with set_prompt_embedding(); set_prompt() on the control thread
+// meanwhile. Run under ThreadSanitizer, this must be race-free by design.
+TEST(GeneratorLifecycle, EncodesOnAnotherThreadWhileTheControlThreadGenerates) {
+  auto gen = open_threads<model::SmallPreset>(model_dir("small"), 2);
+  gen->set_prompt("walk");
+  gen->set_seed(8);
+  gen->reset(RobotPose<float>{Vec3<float>(0.0f, 0.0f, 0.793f), Quat<float>::Identity(), {}});
+  const std::vector<std::string> prompts = {"wave right hand", "bow", "jump twice", "walk forward", "wave left hand", "kick"};
+
+  struct Mailbox {
+    PromptEmbedding embedding;
+    std::atomic<bool> full{false};
+  } mailbox;
+  std::vector<PromptEmbedding> sent;
+  std::atomic<bool> done{false};
+  std::thread encoder([&] {
+    for (const std::string& prompt : prompts) {
+      const PromptEmbedding e = gen->encode_prompt(prompt);
+      gen->check_prompt(prompt);       // any thread, too
+      EXPECT_EQ(gen->threads(), 2u);  // fixed at construction: any thread
+      while (mailbox.full.load(std::memory_order_acquire)) std::this_thread::yield();
+      mailbox.embedding = e;
+      mailbox.full.store(true, std::memory_order_release);
+      sent.push_back(e);
+    }
+    done.store(true, std::memory_order_release);
+  });
+  std::vector<PromptEmbedding> received;
+  int primitives = 0;
+  for (;;) {
+    const bool finished = done.load(std::memory_order_acquire);
+    if (mailbox.full.load(std::memory_order_acquire)) {
+      gen->set_prompt_embedding(mailbox.embedding);
+      received.push_back(mailbox.embedding);
+      mailbox.full.store(false, std::memory_order_release);
+    }
+    if (primitives % 3 == 1) gen->set_prompt(primitives % 2 ? "bow" : "walk");  // the control thread may encode too
+    const Primitive& p = gen->next();
+    ++primitives;
+    EXPECT_TRUE(p.generated());
+    for (const auto& f : p.frames) EXPECT_TRUE(f.root_pos.allFinite());
+    if (finished && !mailbox.full.load(std::memory_order_acquire)) break;
+  }
+  encoder.join();
+  ASSERT_EQ(received.size(), prompts.size());
+  // Encoded on another thread, and without the pool: the same bits as on this one, from a
+  // generator of one thread.
+  auto one = open_threads<model::SmallPreset>(model_dir("small"), 1);
+  for (std::size_t i = 0; i < prompts.size(); ++i) {
+    EXPECT_EQ(std::memcmp(received[i].values.data(), sent[i].values.data(), sizeof(PromptEmbedding::values)), 0) << i;
+    EXPECT_EQ(std::memcmp(received[i].values.data(), one->encode_prompt(prompts[i]).values.data(), sizeof(PromptEmbedding::values)), 0)
+        << prompts[i];
+  }
+  std::printf("%d primitives generated while %zu prompts were encoded on another thread\n", primitives, prompts.size());
+}
+
 // A compact vocabulary (as the shipped model has; the fixture keeps the tokens of "a photo of a cat"
 // and "wave right hand"): the words outside it are named, and refused with strict prompts; a full
 // CLIP vocabulary knows every word.
@@ -493,8 +703,11 @@ TEST_F(DamagedModel, AffectPriorsAreOptional) {
   auto gen = open<model::TinyPreset>(dir_);
   EXPECT_FALSE(gen->has_prior(model::Condition::valence));
   EXPECT_TRUE(gen->has_prior(model::Condition::arousal));
+  gen->set_prompt("walk");
   gen->reset(RobotPose<float>{});
-  EXPECT_EQ(gen->next().index, 0u);
+  const Primitive& p = gen->next();
+  EXPECT_TRUE(p.generated());
+  EXPECT_EQ(p.index, 0u);
 }
 
 }  // namespace
