@@ -1,5 +1,5 @@
 // The boundary blend on hand-made motion: frame 0 continues the previous velocity exactly, the
-// offset fades by a half cosine and is gone from frame `frames` on, x, y and the orientation are
+// offset fades along a cubic Hermite curve and is gone from frame `frames` on, x, y and the orientation are
 // never touched, and a non-finite pose is not spread to its neighbours.
 #include <gtest/gtest.h>
 
