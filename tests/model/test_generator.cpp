@@ -18,12 +18,14 @@
 #include <utility>
 #include <vector>
 
+#include "../support/compare.hpp"
 #include "pamor/generator.hpp"
 #include "pamor/io/json.hpp"
 
 namespace {
 
 using namespace pamor;
+using test::relatively_close;
 
 const std::string kMerges = std::string(PAMOR_ASSETS_DIR) + "/text/clip_bpe_merges.txt";
 std::string model_dir(const char* preset) { return std::string(PAMOR_GOLDEN_DIR) + "/" + preset; }
@@ -32,15 +34,6 @@ template <class Preset> std::unique_ptr<Generator<Preset>> open(const std::strin
   typename Generator<Preset>::Options o;
   o.tokenizer_merges = kMerges;
   return Generator<Preset>::load(dir, o);
-}
-
-double relative_error(const float* got, const double* want, std::size_t n) {
-  double diff = 0, scale = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    diff = std::max(diff, std::abs(double(got[i]) - want[i]));
-    scale = std::max(scale, std::abs(want[i]));
-  }
-  return diff / std::max(scale, 1e-12);
 }
 
 template <class Preset> void golden_rollout(const char* preset) {
@@ -52,7 +45,7 @@ template <class Preset> void golden_rollout(const char* preset) {
   const json::Value prompts = json::parse(g.metadata("prompts"), "golden prompts");
   for (std::size_t p = 0; p < prompts.as_array().size(); ++p) {
     const PromptEmbedding& e = gen->encode_prompt(prompts.as_array()[p].as_string());
-    EXPECT_LT(relative_error(e.values.data(), G("text.embedding") + p * 512, 512), 1e-4) << prompts.as_array()[p].as_string();
+    EXPECT_TRUE(relatively_close(e.values.data(), G("text.embedding") + p * 512, 512, 1e-4)) << prompts.as_array()[p].as_string();
   }
 
   const double* l = G("rollout.guidance");
@@ -83,7 +76,7 @@ template <class Preset> void golden_rollout(const char* preset) {
         });
     EXPECT_EQ(out.index, p);
     for (std::size_t r = 0; r < model::kFutureFrames; ++r)
-      EXPECT_LT(relative_error(out.features[r].data(), G("rollout.frames") + (p * 8 + r) * model::kFeatures, model::kFeatures), 1e-4)
+      EXPECT_TRUE(relatively_close(out.features[r].data(), G("rollout.frames") + (p * 8 + r) * model::kFeatures, model::kFeatures, 1e-4))
           << preset << " primitive " << p << " frame " << r;
   }
 }

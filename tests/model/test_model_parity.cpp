@@ -12,6 +12,7 @@
 #include <tuple>
 #include <vector>
 
+#include "../support/compare.hpp"
 #include "pamor/diffusion/composer.hpp"
 #include "pamor/io/safetensors.hpp"
 #include "pamor/model/mvae.hpp"
@@ -24,18 +25,10 @@ namespace {
 using namespace pamor;
 using model::kFeatures;
 using model::kLatentDim;
+using test::relative_error;
+using test::relatively_close;
 
 constexpr double kTolerance = 1e-4;  // relative, fp32 against the float64 reference
-
-/// max |got - want| / max |want| over a tensor (or a slice of it).
-double relative_error(const float* got, const double* want, std::size_t n) {
-  double diff = 0, scale = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    diff = std::max(diff, std::abs(double(got[i]) - want[i]));
-    scale = std::max(scale, std::abs(want[i]));
-  }
-  return diff / std::max(scale, 1e-12);
-}
 
 std::vector<float> to_float(const double* x, std::size_t n) { return std::vector<float>(x, x + n); }
 
@@ -58,10 +51,11 @@ template <std::size_t Width> struct TraceCheck {
   template <class Tokens> void operator()(std::size_t stage, const Tokens& x) {
     const std::string name = prefix + (stage == 0 ? ".tokens" : ".layer" + std::to_string(stage - 1));
     const double* want = g(name);
-    ASSERT_EQ(g.size(name), batch_entries * tokens * Width) << name;
-    const double err = relative_error(x.data(), want, batch_entries * tokens * Width);
-    EXPECT_LT(err, kTolerance) << name;
-    worst = std::max(worst, err);
+    const std::size_t n = batch_entries * tokens * Width;
+    ASSERT_EQ(g.size(name), n) << name;
+    const test::Comparison c = test::compare(x.data(), n, want, n);
+    EXPECT_LE(c.error, kTolerance) << name << ": " << test::describe(c);
+    worst = std::max(worst, c.error);  // +inf for a non-finite value, which std::max keeps
   }
 };
 
@@ -87,8 +81,8 @@ TYPED_TEST(ModelParity, MvaeEncoderAndDecoder) {
   float mu[kLatentDim], logvar[kLatentDim];
   TraceCheck<M::kWidth> enc_trace{g, "mvae.encoder.trace", 1, 12};
   enc->encode(frames.data(), mu, logvar, *enc_scratch, enc_trace);
-  EXPECT_LT(relative_error(mu, g("mvae.encoder.mu"), kLatentDim), kTolerance);
-  EXPECT_LT(relative_error(logvar, g("mvae.encoder.logvar"), kLatentDim), kTolerance);
+  EXPECT_TRUE(relatively_close(mu, g("mvae.encoder.mu"), kLatentDim, kTolerance));
+  EXPECT_TRUE(relatively_close(logvar, g("mvae.encoder.logvar"), kLatentDim, kTolerance));
 
   auto dec = std::make_unique<model::MvaeDecoder<M>>(f);
   auto dec_scratch = std::make_unique<typename model::MvaeDecoder<M>::Scratch>();
@@ -97,7 +91,7 @@ TYPED_TEST(ModelParity, MvaeEncoderAndDecoder) {
   float out[8 * kFeatures];
   TraceCheck<M::kWidth> dec_trace{g, "mvae.decoder.trace", 1, 11};
   dec->decode(z.data(), history.data(), out, *dec_scratch, dec_trace);
-  EXPECT_LT(relative_error(out, g("mvae.decoder.output"), 8 * kFeatures), kTolerance);
+  EXPECT_TRUE(relatively_close(out, g("mvae.decoder.output"), 8 * kFeatures, kTolerance));
 }
 
 TYPED_TEST(ModelParity, EachPriorConditionalAndUnconditional) {
@@ -119,7 +113,7 @@ TYPED_TEST(ModelParity, EachPriorConditionalAndUnconditional) {
     float out[2 * kLatentDim];
     TraceCheck<M::kWidth> trace{g, tr.substr(0, tr.size() - 1), 2, 5};
     prior.predict_pair(cond.data(), int(step[0]), history.data(), z_t.data(), out, *scratch, trace);
-    EXPECT_LT(relative_error(out, g(tr + "output"), 2 * kLatentDim), kTolerance) << name;
+    EXPECT_TRUE(relatively_close(out, g(tr + "output"), 2 * kLatentDim, kTolerance)) << name;
   };
   {
     io::SafeTensors f = io::SafeTensors::load(g.dir + "/prior_text.safetensors");
@@ -155,7 +149,7 @@ TYPED_TEST(ModelParity, TextEncoder) {
     }
     float out[model::kTextEmbedDim];
     ASSERT_TRUE(enc->encode(row, eot, out, *scratch));
-    EXPECT_LT(relative_error(out, g("text.embedding") + p * model::kTextEmbedDim, model::kTextEmbedDim), kTolerance) << p;
+    EXPECT_TRUE(relatively_close(out, g("text.embedding") + p * model::kTextEmbedDim, model::kTextEmbedDim, kTolerance)) << p;
   }
   // Per-layer trace of the first prompt.
   std::int32_t row[T::kContext];
@@ -166,7 +160,7 @@ TYPED_TEST(ModelParity, TextEncoder) {
   }
   auto first_prompt_trace = [&g](std::size_t stage, const auto& x) {
     const std::string name = stage == 0 ? "text.trace.tokens" : "text.trace.layer" + std::to_string(stage - 1);
-    EXPECT_LT(relative_error(x.data(), g(name), x.kSize), kTolerance) << name;
+    EXPECT_TRUE(relatively_close(x.data(), g(name), x.kSize, kTolerance)) << name;
   };
   float out[model::kTextEmbedDim];
   EXPECT_TRUE(enc->encode(row, eot, out, *scratch, first_prompt_trace));
@@ -197,7 +191,7 @@ TEST(TextEncoderCompact, MatchesTheReferenceAndChecksTheMap) {
     }
     float out[model::kTextEmbedDim];
     ASSERT_TRUE(enc->encode(row, eot, out, *scratch));
-    EXPECT_LT(relative_error(out, g("text.embedding") + p * model::kTextEmbedDim, model::kTextEmbedDim), kTolerance) << p;
+    EXPECT_TRUE(relatively_close(out, g("text.embedding") + p * model::kTextEmbedDim, model::kTextEmbedDim, kTolerance)) << p;
   }
   std::ifstream in(path, std::ios::binary);
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -272,7 +266,7 @@ void check_rollout(const Golden& g, const std::string& prefix, const diffusion::
     };
     const diffusion::SampleCalls step_calls = diffusion::sample(composer, schedule, c, guidance, history.data(), z.data(), noise, *scratch, on_step);
     if (calls) calls->push_back(step_calls);
-    EXPECT_LT(relative_error(z.data(), g(prefix + ".latent") + p * kLatentDim, kLatentDim), kTolerance) << prefix << " " << p;
+    EXPECT_TRUE(relatively_close(z.data(), g(prefix + ".latent") + p * kLatentDim, kLatentDim, kTolerance)) << prefix << " " << p;
     // The decoder takes the unscaled latent.
     for (float& v : z) v *= norm.latent_scale();
     float frames[8 * kFeatures];
@@ -435,11 +429,11 @@ TEST(PaperPresetParity, OneComposedDenoisingStep) {
   auto scratch = std::make_unique<model::PriorScratch<Motion, 2>>();
   float out[2 * kLatentDim];
   text->predict_pair(embedding.data(), step, history.data(), z_t.data(), out, *scratch);
-  EXPECT_LT(relative_error(out, G("prior.text.output"), 2 * kLatentDim), kTolerance);
+  EXPECT_TRUE(relatively_close(out, G("prior.text.output"), 2 * kLatentDim, kTolerance));
   valence->predict_pair(&v, step, history.data(), z_t.data(), out, *scratch);
-  EXPECT_LT(relative_error(out, G("prior.valence.output"), 2 * kLatentDim), kTolerance);
+  EXPECT_TRUE(relatively_close(out, G("prior.valence.output"), 2 * kLatentDim, kTolerance));
   arousal->predict_pair(&a, step, history.data(), z_t.data(), out, *scratch);
-  EXPECT_LT(relative_error(out, G("prior.arousal.output"), 2 * kLatentDim), kTolerance);
+  EXPECT_TRUE(relatively_close(out, G("prior.arousal.output"), 2 * kLatentDim, kTolerance));
 
   const diffusion::Composer<Motion> composer(text.get(), valence.get(), arousal.get());
   auto cs = std::make_unique<diffusion::Composer<Motion>::Scratch>();
@@ -450,12 +444,12 @@ TEST(PaperPresetParity, OneComposedDenoisingStep) {
   EXPECT_EQ(calls.text_batch, 2);
   EXPECT_EQ(calls.valence_batch, 2);
   EXPECT_EQ(calls.arousal_batch, 2);
-  EXPECT_LT(relative_error(z0, G("z0_hat"), kLatentDim), kTolerance);
+  EXPECT_TRUE(relatively_close(z0, G("z0_hat"), kLatentDim, kTolerance));
   const auto eps = to_float(G("input.eps"), kLatentDim);
   float z_next[kLatentDim];
   for (std::size_t i = 0; i < kLatentDim; ++i)
     z_next[i] = float(schedule.coef_x0[k]) * z0[i] + float(schedule.coef_xt[k]) * z_t[i] + float(schedule.sigma[k]) * eps[i];
-  EXPECT_LT(relative_error(z_next, G("z_next"), kLatentDim), kTolerance);
+  EXPECT_TRUE(relatively_close(z_next, G("z_next"), kLatentDim, kTolerance));
 }
 
 }  // namespace
@@ -485,7 +479,7 @@ TEST(ClipViTB32, ConvertedCheckpointThroughTokenizerAndEncoder) {
     for (std::size_t t = 0; t < Text::kContext; ++t) ASSERT_EQ(ids.ids[t], want_ids[p * Text::kContext + t]) << p << " " << t;
     float out[model::kTextEmbedDim];
     ASSERT_TRUE(enc->encode(ids.ids.data(), ids.eot_position, out, *scratch));
-    EXPECT_LT(relative_error(out, want + p * model::kTextEmbedDim, model::kTextEmbedDim), kTolerance) << p;
+    EXPECT_TRUE(relatively_close(out, want + p * model::kTextEmbedDim, model::kTextEmbedDim, kTolerance)) << p;
     ++p;
     start = end + 1;
   }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "../support/compare.hpp"
 #include "pamor/generator.hpp"
 #include "quantize_model.hpp"
 
@@ -43,7 +44,7 @@ Deviation compare(const std::vector<std::array<float, g1::kNumJoints>>& a, const
   for (std::size_t t = 0; t < a.size(); ++t)
     for (std::size_t j = 0; j < g1::kNumJoints; ++j, ++n) {
       const double e = std::abs(double(a[t][j]) - double(b[t][j]));
-      d.max_rad = std::max(d.max_rad, e);
+      d.max_rad = test::worse(d.max_rad, e);  // keeps a NaN
       sum += e;
     }
   d.mean_rad = sum / double(n);

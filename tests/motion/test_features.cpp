@@ -27,7 +27,7 @@ TEST(Features, RoundTripOnRealClips) {
                                             pamor::yaw_pitch_roll<double>(p0.root_rot.toRotationMatrix()).yaw};
     const pamor::Motion back = pamor::decode_features(f, 20, start);
     double worst = 0;
-    for (std::size_t t = 0; t < f.size(); ++t) worst = std::max(worst, pamor::test::pose_distance(back.frames[t], m.frames[t + 1]));
+    for (std::size_t t = 0; t < f.size(); ++t) worst = pamor::test::worse(worst, pamor::test::pose_distance(back.frames[t], m.frames[t + 1]));
     EXPECT_LT(worst, 1e-9) << clip;
   }
 }
@@ -141,7 +141,7 @@ TEST(Features, FloatPathMatchesDouble) {
     pamor::FeatureFrame<float> ff;
     pamor::encode_feature_frame(a, b, fk.keypoints(a), fk.keypoints(b), 20.0f, ff);
     for (std::size_t i = 0; i < pamor::kFeatureDim; ++i)
-      if (i != F::kContactLeft && i != F::kContactRight) worst = std::max(worst, std::abs(double(ff[i]) - fd[t - 1][i]));
+      if (i != F::kContactLeft && i != F::kContactRight) worst = pamor::test::worse(worst, std::abs(double(ff[i]) - fd[t - 1][i]));
   }
   EXPECT_LT(worst, 1e-5);
 }

@@ -5,6 +5,7 @@
 #include <string>
 #include <unistd.h>
 
+#include "../support/compare.hpp"
 #include "pamor/robot/robot_pose.hpp"
 
 namespace pamor::test {
@@ -31,11 +32,12 @@ inline bool exists(const std::string& path) { return access(path.c_str(), F_OK) 
 
 inline std::string fixture(const std::string& name) { return std::string(PAMOR_ASSETS_DIR) + "/motions/g1-moves/" + name; }
 
-/// Largest difference between two poses (positions, rotation matrices, joint angles).
+/// Largest difference between two poses (positions, rotation matrices, joint angles); NaN when
+/// either pose holds one, so `distance < tolerance` fails.
 inline double pose_distance(const Pose& a, const Pose& b) {
-  double d = (a.root_pos - b.root_pos).cwiseAbs().maxCoeff();
-  d = std::max(d, (a.root_rot.toRotationMatrix() - b.root_rot.toRotationMatrix()).cwiseAbs().maxCoeff());
-  for (std::size_t j = 0; j < a.q.size(); ++j) d = std::max(d, std::abs(a.q[j] - b.q[j]));
+  double d = (a.root_pos - b.root_pos).cwiseAbs().maxCoeff<Eigen::PropagateNaN>();
+  d = worse(d, (a.root_rot.toRotationMatrix() - b.root_rot.toRotationMatrix()).cwiseAbs().maxCoeff<Eigen::PropagateNaN>());
+  for (std::size_t j = 0; j < a.q.size(); ++j) d = worse(d, std::abs(a.q[j] - b.q[j]));
   return d;
 }
 

@@ -30,7 +30,8 @@
 namespace {
 
 namespace nn = pamor::nn;
-using golden::relative_error;
+using pamor::test::relative_error;
+using pamor::test::relatively_close;
 
 double bf16_value(std::uint16_t bits) {
   const std::uint32_t wide = std::uint32_t(bits) << 16;
@@ -127,10 +128,10 @@ void check_golden_formats(pamor::io::SafeTensors& f, const std::string& tag) {
     ASSERT_EQ(w.format, std::string(format) == "bf16" ? nn::WeightFormat::bf16 : nn::WeightFormat::i8);
     const nn::Linear<In, Out> linear(w);
     linear(x, y);
-    EXPECT_LE(relative_error(y.data(), kernel_reference(w, x.data(), Rows, In, Out).data(), y.kSize), 1e-5) << tag << " " << format;
+    EXPECT_TRUE(relatively_close(y.data(), kernel_reference(w, x.data(), Rows, In, Out).data(), y.kSize, 1e-5)) << tag << " " << format;
     nn::FixedMatrix<Rows, Out> portable;
     nn::linear_forward_portable<Rows, In, Out>(w, x.data(), portable.data());
-    EXPECT_LE(relative_error(portable.data(), reference(w, x.data(), Rows, In, Out).data(), y.kSize), 1e-5) << tag << " " << format;
+    EXPECT_TRUE(relatively_close(portable.data(), reference(w, x.data(), Rows, In, Out).data(), y.kSize, 1e-5)) << tag << " " << format;
     // The rounded weights really are what was used: torch's fp32 result is measurably different.
     if (In > 1) {
       EXPECT_GT(relative_error(y.data(), torch_fp32, y.kSize), 1e-4) << tag << " " << format;
@@ -198,13 +199,13 @@ template <std::size_t Rows, std::size_t In, std::size_t Out> void check_random(s
     std::fill(y.begin(), y.end(), 0.0f);
     nn::linear_forward_portable<Rows, In, Out>(w, x.data(), y.data());
     EXPECT_TRUE(all_finite(y));
-    EXPECT_LE(relative_error(y.data(), exact.data(), y.size()), 1e-5)
+    EXPECT_TRUE(relatively_close(y.data(), exact.data(), y.size(), 1e-5))
         << "portable " << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
     // What a Linear runs (the ISA kernel where there is one).
     std::fill(y.begin(), y.end(), 0.0f);
     nn::Linear<In, Out>(w).template forward<Rows>(x.data(), y.data());
     EXPECT_TRUE(all_finite(y));
-    EXPECT_LE(relative_error(y.data(), kernel_reference(w, x.data(), Rows, In, Out).data(), y.size()), 1e-5)
+    EXPECT_TRUE(relatively_close(y.data(), kernel_reference(w, x.data(), Rows, In, Out).data(), y.size(), 1e-5))
         << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
     if (nn::linear_uses_isa_kernel(format) && In > 1) {
       // Rounding the inputs costs a little and only a little: 8-bit mantissas (bf16) or 127 levels
@@ -272,7 +273,7 @@ TEST(LinearFormats, Int8InputQuantisationEdges) {
   // The last row is unaffected by its neighbours.
   const auto w = lin.view(nn::WeightFormat::i8);
   const auto want = kernel_reference(w, x.data() + 3 * kIn, 1, kIn, kOut);
-  EXPECT_LE(relative_error(y.data() + 3 * kOut, want.data(), kOut), 1e-5);
+  EXPECT_TRUE(relatively_close(y.data() + 3 * kOut, want.data(), kOut, 1e-5));
 }
 
 // Output rows split over a pool give exactly the single-thread bits (each output element is still
@@ -368,7 +369,7 @@ template <std::size_t Rows, std::size_t In, std::size_t Out> void check_panels(s
     nn::Linear<In, Out>(packed.view).template forward<Rows>(x.data(), y.data());
     EXPECT_TRUE(all_finite(y));
     // The same numbers the row kernel's rule gives (rounded / quantised inputs for bf16 / int8).
-    EXPECT_LE(relative_error(y.data(), kernel_reference(rows, x.data(), Rows, In, Out).data(), y.size()), 1e-5)
+    EXPECT_TRUE(relatively_close(y.data(), kernel_reference(rows, x.data(), Rows, In, Out).data(), y.size(), 1e-5))
         << "panels " << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
     // Split over a pool: the same bits.
     serial = y;
@@ -436,7 +437,7 @@ TEST(LinearPanels, LoaderRearrangesInPlaceOnce) {
     std::normal_distribution<float> normal(0.0f, 1.0f);
     for (float& v : x) v = normal(gen);
     nn::Linear<kIn, kOut>(b).forward<kRows>(x.data(), y.data());
-    EXPECT_LE(relative_error(y.data(), kernel_reference(rows, x.data(), kRows, kIn, kOut).data(), y.size()), 1e-5)
+    EXPECT_TRUE(relatively_close(y.data(), kernel_reference(rows, x.data(), kRows, kIn, kOut).data(), y.size(), 1e-5))
         << nn::weight_format_name(format);
     if (nn::panels_available(format, kIn, kOut)) {
       EXPECT_EQ(a.layout, nn::WeightLayout::panels32);

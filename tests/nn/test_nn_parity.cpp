@@ -14,7 +14,8 @@ namespace {
 
 namespace nn = pamor::nn;
 using golden::kTolerance;
-using golden::relative_error;
+using pamor::test::relative_error;
+using pamor::test::relatively_close;
 
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 void check_linear(pamor::io::SafeTensors& f, const std::string& tag) {
@@ -23,7 +24,7 @@ void check_linear(pamor::io::SafeTensors& f, const std::string& tag) {
   nn::FixedMatrix<Rows, Out> y;
   golden::copy_tensor(f, tag + ".input", x.data(), x.kSize);
   linear(x, y);
-  EXPECT_LE(relative_error(y.data(), golden::expect_floats(f, tag + ".output", y.kSize), y.kSize), kTolerance) << tag;
+  EXPECT_TRUE(relatively_close(y.data(), golden::expect_floats(f, tag + ".output", y.kSize), y.kSize, kTolerance)) << tag;
 }
 
 TEST(NnParity, Linear) {
@@ -55,7 +56,7 @@ TEST(NnParity, LayerNorm) {
   nn::FixedMatrix<6, 48> x, y;
   golden::copy_tensor(f, "input", x.data(), x.kSize);
   norm.forward<6>(x.data(), y.data());
-  EXPECT_LE(relative_error(y.data(), golden::expect_floats(f, "output", y.kSize), y.kSize), kTolerance);
+  EXPECT_TRUE(relatively_close(y.data(), golden::expect_floats(f, "output", y.kSize), y.kSize, kTolerance));
   norm.forward<6>(x.data(), x.data());  // in place gives the same
   EXPECT_EQ(x.values, y.values);
 }
@@ -69,9 +70,9 @@ TEST(NnParity, MultiheadAttention) {
   nn::FixedMatrix<10, 32> x, y;
   golden::copy_tensor(f, "input", x.data(), x.kSize);
   plain.forward(x, y, scratch);
-  EXPECT_LE(relative_error(y.data(), golden::expect_floats(f, "output", y.kSize), y.kSize), kTolerance);
+  EXPECT_TRUE(relatively_close(y.data(), golden::expect_floats(f, "output", y.kSize), y.kSize, kTolerance));
   causal.forward(x, y, scratch);
-  EXPECT_LE(relative_error(y.data(), golden::expect_floats(f, "output_causal", y.kSize), y.kSize), kTolerance);
+  EXPECT_TRUE(relatively_close(y.data(), golden::expect_floats(f, "output_causal", y.kSize), y.kSize, kTolerance));
   // The two differ (except at each sequence's last query), so the mask is really applied.
   EXPECT_GT(relative_error(y.data(), golden::expect_floats(f, "output", y.kSize), y.kSize), 1e-3);
 }
@@ -84,7 +85,7 @@ TEST(NnParity, PostNormEncoderLayer) {
   nn::FixedMatrix<Shape::kRows, 32> x;
   golden::copy_tensor(f, "input", x.data(), x.kSize);
   layer.forward(x, *scratch);
-  EXPECT_LE(relative_error(x.data(), golden::expect_floats(f, "output", x.kSize), x.kSize), kTolerance);
+  EXPECT_TRUE(relatively_close(x.data(), golden::expect_floats(f, "output", x.kSize), x.kSize, kTolerance));
 }
 
 TEST(NnParity, PreNormEncoderLayer) {
@@ -95,7 +96,7 @@ TEST(NnParity, PreNormEncoderLayer) {
   nn::FixedMatrix<Shape::kRows, 32> x;
   golden::copy_tensor(f, "input", x.data(), x.kSize);
   layer.forward(x, scratch);
-  EXPECT_LE(relative_error(x.data(), golden::expect_floats(f, "output", x.kSize), x.kSize), kTolerance);
+  EXPECT_TRUE(relatively_close(x.data(), golden::expect_floats(f, "output", x.kSize), x.kSize, kTolerance));
 }
 
 TEST(NnParity, ClipResidualBlock) {
@@ -106,7 +107,7 @@ TEST(NnParity, ClipResidualBlock) {
   nn::FixedMatrix<Shape::kRows, 32> x;
   golden::copy_tensor(f, "input", x.data(), x.kSize);
   block.forward(x, scratch);
-  EXPECT_LE(relative_error(x.data(), golden::expect_floats(f, "output", x.kSize), x.kSize), kTolerance);
+  EXPECT_TRUE(relatively_close(x.data(), golden::expect_floats(f, "output", x.kSize), x.kSize, kTolerance));
 }
 
 TEST(NnParity, StackOfLayersWithTheirOwnWeights) {
@@ -122,15 +123,14 @@ TEST(NnParity, StackOfLayersWithTheirOwnWeights) {
   // Layer by layer: each intermediate result matches.
   for (std::size_t i = 0; i < 3; ++i) {
     layers[i].forward(x, scratch);
-    EXPECT_LE(relative_error(x.data(), golden::expect_floats(f, "output." + std::to_string(i), x.kSize), x.kSize),
-              kTolerance)
+    EXPECT_TRUE(relatively_close(x.data(), golden::expect_floats(f, "output." + std::to_string(i), x.kSize), x.kSize, kTolerance))
         << "after layer " << i;
   }
   // And the stack as one.
   nn::LayerStack<Layer, 3> stack(layers);
   golden::copy_tensor(f, "input", x.data(), x.kSize);
   stack.forward(x, scratch);
-  EXPECT_LE(relative_error(x.data(), golden::expect_floats(f, "output.2", x.kSize), x.kSize), kTolerance);
+  EXPECT_TRUE(relatively_close(x.data(), golden::expect_floats(f, "output.2", x.kSize), x.kSize, kTolerance));
 }
 
 TEST(NnParity, TimestepEmbeddingAndMlp) {
@@ -146,7 +146,7 @@ TEST(NnParity, TimestepEmbeddingAndMlp) {
     // Same formula in double on both sides, rounded once: equal to the last bit or one ulp off.
     for (std::size_t i = 0; i < 32; ++i) EXPECT_NEAR(emb[i], embeddings[s * 32 + i], 1.2e-7f) << "step " << step;
     mlp.forward(step, out);
-    EXPECT_LE(relative_error(out, outputs + s * 32, 32), kTolerance) << "step " << step;
+    EXPECT_TRUE(relatively_close(out, outputs + s * 32, 32, kTolerance)) << "step " << step;
   }
   // Hand-worked: step 0 is cos 0 = 1 then sin 0 = 0; the first frequency is 1, so step 11 gives cos 11.
   float e[32];
