@@ -9,21 +9,35 @@ add_executable(pamor
   pamor/cmd_resample.cpp
   pamor/cmd_generate.cpp
   pamor/cmd_info.cpp
-  pamor/preset_small.cpp
-  pamor/preset_paper.cpp
-  pamor/preset_tiny.cpp
   pamor/cmd_bench.cpp
   pamor/cmd_quantize.cpp
   pamor/cmd_retarget.cpp)
 target_link_libraries(pamor PRIVATE pamor::core)
-# The Generator of each preset is compiled once, in src/generator_preset_<name>.cpp: linked from
-# pamor::generator_presets, or (PAMOR_BUILD_PRESETS=OFF) compiled into the tool itself; the
-# preset_<name>.cpp files above declare them extern (pamor/generator_presets.hpp).
+# The model presets `pamor generate` and `pamor info` can run. Each costs two of the heaviest
+# translation units; the sanitizer and cross builds, which never run a paper-size model, list only
+# small and tiny. A model folder of a preset left out gets a clear error naming this variable.
+set(PAMOR_TOOL_PRESETS "small;paper;tiny" CACHE STRING "Model presets the pamor tool can run (small, paper, tiny)")
+if(NOT PAMOR_TOOL_PRESETS)
+  message(FATAL_ERROR "PAMOR_TOOL_PRESETS is empty: list at least one of small, paper, tiny")
+endif()
+foreach(preset IN LISTS PAMOR_TOOL_PRESETS)
+  if(NOT preset MATCHES "^(small|paper|tiny)$")
+    message(FATAL_ERROR "PAMOR_TOOL_PRESETS: unknown preset '${preset}' (small, paper, tiny)")
+  endif()
+  string(TOUPPER ${preset} PRESET)
+  target_sources(pamor PRIVATE pamor/preset_${preset}.cpp)
+  target_compile_definitions(pamor PRIVATE PAMOR_TOOL_PRESET_${PRESET}=1)
+  # The Generator of each preset is compiled once, in src/generator_preset_<name>.cpp: linked from
+  # pamor::generator_presets, or (PAMOR_BUILD_PRESETS=OFF) compiled into the tool itself; the
+  # preset_<name>.cpp files declare them extern (pamor/generator_presets.hpp).
+  if(NOT TARGET pamor_generator_presets)
+    target_sources(pamor PRIVATE ${PROJECT_SOURCE_DIR}/src/generator_preset_${preset}.cpp)
+  endif()
+endforeach()
+string(REPLACE ";" ", " _pamor_tool_presets "${PAMOR_TOOL_PRESETS}")
+target_compile_definitions(pamor PRIVATE PAMOR_TOOL_PRESETS_TEXT="${_pamor_tool_presets}")
 if(TARGET pamor_generator_presets)
   target_link_libraries(pamor PRIVATE pamor::generator_presets)
-else()
-  target_sources(pamor PRIVATE ${PROJECT_SOURCE_DIR}/src/generator_preset_small.cpp
-    ${PROJECT_SOURCE_DIR}/src/generator_preset_paper.cpp ${PROJECT_SOURCE_DIR}/src/generator_preset_tiny.cpp)
 endif()
 # check/render need the MuJoCo plugin (render also its GL back end); without it they say so.
 if(TARGET pamor_mujoco)
