@@ -3,6 +3,7 @@
 
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <vector>
@@ -14,6 +15,7 @@
 #include "pamor/motion/motion_csv.hpp"
 #include "test_util.hpp"
 #include "../support/cli_runner.hpp"
+#include "../../tools/pamor/command_table.hpp"
 
 namespace {
 
@@ -192,6 +194,122 @@ TEST(Cli, BadInputFailsCleanly) {
   for (const Case& c : cases) {
     const Result r = pamor_cli(c.args);
     EXPECT_EQ(r.status, c.status) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_FALSE(exists(out)) << c.args;
+    EXPECT_FALSE(exists(out + ".partial")) << c.args;
+  }
+}
+
+// Every option the parser accepts is the command table's (tools/pamor/command_table.hpp): the table
+// is enumerated here, each option is shown to be accepted by the tool, and each must appear in its
+// command's --help with the value placeholder the table gives it.
+TEST(CliHelp, EveryAcceptedOptionIsInItsCommandsHelp) {
+  const std::string bogus = "--no-such-option-xyz";
+  for (const pamor::cli::CommandSpec& c : pamor::cli::command_table()) {
+    const Result help = pamor_cli(c.name + " --help");
+    ASSERT_EQ(help.status, 0) << c.name << "\n" << help.output;
+    EXPECT_NE(help.output.find("usage: " + c.usage + "\n"), std::string::npos) << c.name << "\n" << help.output;
+    EXPECT_EQ(help.output.find(bogus), std::string::npos);
+    EXPECT_FALSE(c.options.empty()) << c.name;
+    for (const pamor::cli::OptionSpec& o : c.options) {
+      EXPECT_FALSE(o.help.empty()) << c.name << " " << o.name;
+      // Listed: "\n  --name VALUE" then blanks or a line break before its help.
+      const std::string entry = "\n  " + o.name + (o.is_flag() ? "" : " " + o.value);
+      const std::size_t at = help.output.find(entry);
+      EXPECT_TRUE(at != std::string::npos && (help.output[at + entry.size()] == ' ' || help.output[at + entry.size()] == '\n'))
+          << "pamor " << c.name << " --help does not list " << o.name << "\n" << help.output;
+      // Accepted: the parser takes it (and its value) and stops at the unknown option after it.
+      const Result r = pamor_cli(c.name + " " + o.name + (o.is_flag() ? "" : " 1") + " " + bogus);
+      if (r.output.find("this build has no MuJoCo") != std::string::npos) continue;  // check/render without the plugin
+      EXPECT_EQ(r.status, 2) << c.name << " " << o.name << "\n" << r.output;
+      EXPECT_NE(r.output.find("unknown option " + bogus), std::string::npos) << c.name << " " << o.name << "\n" << r.output;
+    }
+    // Every option the usage line names is one the parser accepts.
+    for (std::size_t at = c.usage.find("--"); at != std::string::npos; at = c.usage.find("--", at + 2)) {
+      std::size_t end = at + 2;
+      while (end < c.usage.size() && (std::isalnum(static_cast<unsigned char>(c.usage[end])) || c.usage[end] == '-')) ++end;
+      const std::string name = c.usage.substr(at, end - at);
+      EXPECT_NE(c.find(name), nullptr) << "pamor " << c.name << ": the usage line names " << name << ", which the parser refuses";
+      at = end - 2;
+    }
+  }
+}
+
+TEST(CliHelp, OverviewListsEveryCommand) {
+  const Result r = pamor_cli("--help");
+  ASSERT_EQ(r.status, 0) << r.output;
+  ASSERT_GE(pamor::cli::command_table().size(), 12u);
+  for (const pamor::cli::CommandSpec& c : pamor::cli::command_table()) {
+    EXPECT_NE(r.output.find("\n  " + c.name + " "), std::string::npos) << c.name << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.summary), std::string::npos) << c.name;
+    // ... and the tool runs it (its usage error, not "unknown command").
+    const Result u = pamor_cli(c.name + " --no-such-option-xyz");
+    EXPECT_EQ(u.output.find("unknown command"), std::string::npos) << c.name << "\n" << u.output;
+  }
+}
+
+// Numbers in options go through the typed accessors: fractions for counts, junk, NaN/inf and values
+// out of range are usage errors naming the option, and nothing runs or is written.
+TEST(Cli, BadNumbersInOptionsAreUsageErrors) {
+  TempDir dir;
+  const std::string out = dir.file("out.csv");
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"bench --primitives 0.5", "--primitives must be a whole number, got '0.5'"},
+      {"bench --primitives 0", "--primitives must be in [1, "},
+      {"bench --primitives 1e3", "--primitives must be a whole number, got '1e3'"},
+      {"bench --primitives 99999999999999999999", "--primitives must be a whole number"},
+      {"bench --primitives ' 5'", "--primitives must be a whole number"},
+      {"bench --threads 65", "--threads must be in [1, 64], got 65"},
+      {"bench --threads 2.0", "--threads must be a whole number, got '2.0'"},
+      {"bench --threads abc", "--threads must be a whole number, got 'abc'"},
+      {"retarget --batch " + dir.write("list.txt", "x.bvh\n") + " --out-dir " + dir.file("") + " --threads 257",
+       "--threads must be in [1, 256], got 257"},
+      {"retarget --batch " + dir.file("list.txt") + " --out-dir " + dir.file("") + " --threads -1", "--threads must be in [1, 256], got -1"},
+      {"fk --in " + kClip + " --fps abc --out " + out, "--fps must be a number, got 'abc'"},
+      {"fk --in " + kClip + " --fps 60fps --out " + out, "--fps must be a number, got '60fps'"},
+      {"fk --in " + kClip + " --fps nan --out " + out, "--fps must be a number, got 'nan'"},
+      {"features --in " + kClip + " --fps -inf --out " + out, "--fps must be a number, got '-inf'"},
+      {"resample --in " + kClip + " --fps 60 --fps-out x20 --out " + out, "--fps-out must be a number, got 'x20'"},
+      {"resample --in " + kClip + " --fps 60 --fps-out 20001 --out " + out, "--fps-out must be positive and at most 10000, got 20001"},
+      {"retarget --in " + dir.file("x.bvh") + " --out " + out + " --fps-out 30Hz", "--fps-out must be a number, got '30Hz'"},
+  };
+  for (const Case& c : cases) {
+    const Result r = pamor_cli(c.args);
+    EXPECT_EQ(r.status, 2) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_NE(r.output.find("usage: pamor "), std::string::npos) << c.args << "\n" << r.output;
+    EXPECT_EQ(r.output.find("ms per primitive"), std::string::npos) << c.args << "\n" << r.output;  // bench did not run
+    EXPECT_FALSE(exists(out) || exists(out + ".partial")) << c.args;
+    EXPECT_FALSE(exists(dir.file("summary.json")) || exists(dir.file(".pamor_write_probe.partial"))) << c.args;
+  }
+}
+
+// An input with no frames is an error naming the file, never a header-only output.
+TEST(Cli, EmptyInputsAreErrors) {
+  TempDir dir;
+  const std::string out = dir.file("out.csv");
+  const std::string empty = dir.write("empty.csv", "");
+  const std::string blank = dir.write("blank.csv", "\n");
+  const std::string empty_bvh = dir.write("empty.bvh", "");
+  struct Case {
+    std::string args, message;
+  };
+  const std::vector<Case> cases = {
+      {"fk --in " + empty + " --fps 60 --out " + out, "empty.csv: no frames"},
+      {"fk --in " + blank + " --fps 60 --out " + out, "blank.csv"},
+      {"features --in " + empty + " --fps 60 --out " + out, "empty.csv: no frames"},
+      {"features --decode --in " + empty + " --out " + out, "empty.csv"},
+      {"label --in " + empty + " --fps 60 --out " + out, "empty.csv: too short"},
+      {"stats --fps 60 --out " + out + " " + kClip + " " + empty, "empty.csv: too short"},
+      {"resample --in " + empty + " --fps 60 --fps-out 20 --out " + out, "empty.csv: no frames"},
+      {"retarget --in " + empty_bvh + " --out " + out, "empty.bvh"},
+  };
+  for (const Case& c : cases) {
+    const Result r = pamor_cli(c.args);
+    EXPECT_EQ(r.status, 1) << c.args << "\n" << r.output;
     EXPECT_NE(r.output.find(c.message), std::string::npos) << c.args << "\n" << r.output;
     EXPECT_FALSE(exists(out)) << c.args;
     EXPECT_FALSE(exists(out + ".partial")) << c.args;

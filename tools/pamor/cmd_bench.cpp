@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "args.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
 #include "pamor/diffusion/composer.hpp"
 #include "pamor/io/json.hpp"
@@ -148,7 +149,7 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
     std::copy(frames.data() + 6 * model::kFeatures, frames.data() + 8 * model::kFeatures, history.data());
   };
 
-  for (int w = 0; w < 2; ++w) primitive();
+  for (std::size_t w = 0; w < bench_defaults::kWarmup; ++w) primitive();
   std::vector<double> ms;
   for (std::size_t k = 0; k < primitives; ++k) {
     const double t0 = now_ms();
@@ -210,22 +211,22 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
 }  // namespace
 
 int cmd_bench(int argc, char** argv) {
-  const Args args(argc, argv, {"--preset", "--threads", "--precision", "--primitives", "--baselines-script"},
-                  {"--json", "--baselines"});
+  static_assert(kMaxThreads == nn::ThreadPool::kMaxThreads);
+  namespace bd = bench_defaults;
+  const Args args(argc, argv, command_spec("bench"));
+  if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
   std::string script;
   if (args.flag("--baselines") || args.has("--baselines-script"))
-    script = args.has("--baselines-script") ? args.str("--baselines-script") : std::string(PAMOR_SOURCE_DIR) + "/bench/baselines/run.sh";
-  const std::string preset = args.has("--preset") ? args.str("--preset") : "small";
-  const std::size_t threads = args.has("--threads") ? std::size_t(args.number("--threads", true)) : 1;
-  const std::size_t primitives = args.has("--primitives") ? std::size_t(args.number("--primitives", true)) : 20;
+    script = args.str("--baselines-script", std::string(PAMOR_SOURCE_DIR) + "/" + bd::kBaselinesScript);
+  const std::string preset = args.str("--preset", bd::kPreset);
+  const std::size_t threads = args.get_size("--threads", bd::kThreads, 1, kMaxThreads);
+  const std::size_t primitives = args.get_size("--primitives", bd::kPrimitives, 1, bd::kMaxPrimitives);
   Precision precision;
   try {
-    precision = parse_precision(args.has("--precision") ? args.str("--precision") : "fp32");
+    precision = parse_precision(args.str("--precision", bd::kPrecision));
   } catch (const Error& e) {
-    throw UsageError(e.what());
+    throw UsageError(std::string("--precision: ") + e.what());
   }
-  if (threads < 1 || threads > nn::ThreadPool::kMaxThreads)
-    throw UsageError("--threads must be 1.." + std::to_string(nn::ThreadPool::kMaxThreads));
   if (preset == "small") return run_bench<model::SmallPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"), script);
   if (preset == "paper") return run_bench<model::PaperPreset::Motion>(preset, precision, threads, primitives, args.flag("--json"), script);
   throw UsageError("--preset must be small or paper");

@@ -1,17 +1,14 @@
 // pamor check: the MuJoCo plausibility filter on one clip or on a list of clips.
-#include <atomic>
-#include <chrono>
-#include <cmath>
 #include <cstdio>
-#include <exception>
 #include <fstream>
 #include <map>
 #include <memory>
-#include <mutex>
-#include <thread>
 
 #include "args.hpp"
+#include "batch_runner.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
+#include "motion_input.hpp"
 #include "mujoco_assets.hpp"
 #include "pamor/io/json.hpp"
 #include "pamor/io/numeric_csv.hpp"
@@ -26,21 +23,20 @@ using json::Value;
 
 constexpr int kImplausible = 3;
 
+// The defaults `pamor check --help` states are the plugin's.
+constexpr mj::PlausibilityThresholds kPluginDefaults{};
+static_assert(kPluginDefaults.min_root_height == check_defaults::kMinRootHeight && kPluginDefaults.max_lean_deg == check_defaults::kMaxLeanDeg &&
+              kPluginDefaults.ground_tol == check_defaults::kGroundTol && kPluginDefaults.self_tol == check_defaults::kSelfTol &&
+              kPluginDefaults.limit_tol == check_defaults::kLimitTol);
+
 mj::PlausibilityThresholds thresholds_from(const Args& a) {
+  namespace cd = check_defaults;
   mj::PlausibilityThresholds t;
-  const auto non_negative = [&](const char* name, double& v) {
-    if (!a.has(name)) return;
-    v = a.number(name, false);
-    if (v < 0) throw UsageError(std::string(name) + " must not be negative, got " + a.str(name));
-  };
-  if (a.has("--min-root-height")) t.min_root_height = a.number("--min-root-height", false);
-  if (a.has("--max-lean")) {
-    t.max_lean_deg = a.number("--max-lean", true);
-    if (t.max_lean_deg > 180) throw UsageError("--max-lean must be at most 180 degrees, got " + a.str("--max-lean"));
-  }
-  non_negative("--ground-tol", t.ground_tol);
-  non_negative("--self-tol", t.self_tol);
-  non_negative("--limit-tol", t.limit_tol);
+  t.min_root_height = a.get_double("--min-root-height", cd::kMinRootHeight, Range::any());
+  t.max_lean_deg = a.get_double("--max-lean", cd::kMaxLeanDeg, Range::positive(180.0));
+  t.ground_tol = a.get_double("--ground-tol", cd::kGroundTol, Range::at_least(0.0));
+  t.self_tol = a.get_double("--self-tol", cd::kSelfTol, Range::at_least(0.0));
+  t.limit_tol = a.get_double("--limit-tol", cd::kLimitTol, Range::at_least(0.0));
   return t;
 }
 
@@ -85,12 +81,6 @@ void write_json(const std::string& path, const Value& v) {
   w.commit();
 }
 
-Motion read_clip(const std::string& path, double fps) {
-  Motion m = read_motion_csv(path, fps);
-  if (m.frames.empty()) throw Error(path + ": no frames");
-  return m;
-}
-
 void print_summary(const std::string& file, const mj::PlausibilityReport& r, double fps) {
   std::printf("%s: %zu frames (%.2f s at %g fps): %s\n", file.c_str(), r.frames, static_cast<double>(r.frames) / fps, fps,
               r.pass ? "plausible" : "IMPLAUSIBLE");
@@ -129,7 +119,8 @@ std::vector<std::string> read_list(const std::string& path) {
   return files;
 }
 
-// One clip's outcome in a batch: its report, or why it could not be read.
+// One clip's outcome in a batch: its report, or why it could not be read. An unreadable clip is
+// an outcome (dropped for its input), not a failed job (batch_runner.hpp).
 struct BatchItem {
   bool readable = false;
   mj::PlausibilityReport report;
@@ -139,50 +130,34 @@ struct BatchItem {
 int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t, const std::string& scene) {
   if (!args.has("--json")) throw UsageError("--batch needs --json OUT.json");
   const std::string out = args.str("--json");
-  int threads = 1;
-  if (args.has("--threads")) {
-    const double n = args.number("--threads", true);
-    if (n != std::floor(n) || n > 64) throw UsageError("--threads must be a whole number from 1 to 64, got " + args.str("--threads"));
-    threads = static_cast<int>(n);
-  }
+  BatchOptions batch;
+  batch.threads = args.get_size("--threads", check_defaults::kThreads, 1, kMaxBatchThreads);
+  batch.progress = "pamor check";
+  batch.unit = "clips";
   const std::vector<std::string> files = read_list(args.str("--batch"));
-  threads = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(threads), files.size()));
   // One model per worker (MuJoCo's data is per thread); loaded one after another, as XML loading
   // is not known to be thread-safe in 2.2.2.
-  std::vector<std::unique_ptr<mj::PlausibilityFilter>> filters;
-  for (int k = 0; k < threads; ++k) filters.push_back(std::make_unique<mj::PlausibilityFilter>(scene));
-  const auto t0 = std::chrono::steady_clock::now();
-  std::vector<BatchItem> items(files.size());
-  std::atomic<std::size_t> next{0};
-  std::exception_ptr failure;
-  std::mutex failure_mutex;
-  const auto work = [&](mj::PlausibilityFilter& filter) {
-    try {
-      for (std::size_t i; (i = next++) < files.size();) {
-        try {
-          items[i].report = filter.evaluate(read_clip(files[i], fps), t);
-          items[i].readable = true;
+  const BatchResult<BatchItem> result = run_jobs_with_state<BatchItem>(
+      files.size(), batch, [&](std::size_t) { return std::make_unique<mj::PlausibilityFilter>(scene); },
+      [&](std::size_t i, std::unique_ptr<mj::PlausibilityFilter>& filter) {
+        BatchItem item;
+        try {  // bad data is the clip's outcome; any other exception fails the job
+          item.report = filter->evaluate(read_motion_input(files[i], fps), t);
+          item.readable = true;
         } catch (const Error& e) {
-          items[i].error = e.what();
+          item.error = e.what();
         }
-      }
-    } catch (...) {  // not a data error (e.g. out of memory): stop and report it from the main thread
-      const std::lock_guard<std::mutex> lock(failure_mutex);
-      failure = std::current_exception();
-      next = files.size();
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int k = 1; k < threads; ++k) pool.emplace_back(work, std::ref(*filters[static_cast<std::size_t>(k)]));
-  work(*filters[0]);
-  for (std::thread& th : pool) th.join();
-  if (failure) std::rethrow_exception(failure);
+        return item;
+      });
+  if (result.exit_status() != 0)
+    throw Error(std::to_string(result.failed) + " of " + std::to_string(files.size()) + " clips could not be checked (see above); no report written");
+  const int threads = static_cast<int>(result.threads);
 
   Value::Array records;
   std::map<std::string, double> dropped_by;  // a clip that fails several checks counts under each
   std::size_t kept = 0, unreadable = 0, frames = 0;
   for (std::size_t i = 0; i < files.size(); ++i) {
-    const BatchItem& it = items[i];
+    const BatchItem& it = *result.jobs[i].result;
     if (!it.readable) {
       ++unreadable;
       records.push_back(Value::from_object({{"path", Value::from_string(files[i])},
@@ -198,7 +173,7 @@ int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t,
       if (it.report.checks[c].failed) dropped_by[mj::check_name(static_cast<mj::Check>(c))] += 1;
     records.push_back(report_json(files[i], it.report, fps));
   }
-  const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const double secs = result.wall_s;
   Value::Object by;
   if (unreadable) by.emplace_back("input", Value::from_number(static_cast<double>(unreadable)));
   for (const auto& [name, n] : dropped_by) by.emplace_back(name, Value::from_number(n));
@@ -224,19 +199,16 @@ int run_batch(const Args& args, double fps, const mj::PlausibilityThresholds& t,
 }  // namespace
 
 int cmd_check(int argc, char** argv) {
-  const Args args(argc, argv,
-                  {"--in", "--batch", "--fps", "--json", "--model", "--min-root-height", "--max-lean", "--ground-tol",
-                   "--self-tol", "--limit-tol", "--threads"},
-                  {});
+  const Args args(argc, argv, command_spec("check"));
   if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
   if (args.has("--in") == args.has("--batch")) throw UsageError("give exactly one of --in M.csv and --batch LIST.txt");
-  const double fps = args.number("--fps", true);
+  const double fps = args.get_double("--fps", Range::positive(kMaxFps));
   const mj::PlausibilityThresholds t = thresholds_from(args);
   if (args.has("--json") && args.str("--json").empty()) throw UsageError("--json needs a file name");
   if (args.has("--in")) {
     if (args.has("--threads")) throw UsageError("--threads is for --batch");
     const std::string in = args.str("--in");
-    const Motion m = read_clip(in, fps);  // bad input is reported before the model loads
+    const Motion m = read_motion_input(in, fps);  // bad input is reported before the model loads
     mj::PlausibilityFilter filter(args.has("--model") ? args.str("--model") : default_g1_scene());
     const mj::PlausibilityReport r = filter.evaluate(m, t);
     if (args.has("--json")) {

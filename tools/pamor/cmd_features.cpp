@@ -1,5 +1,7 @@
 #include "args.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
+#include "motion_input.hpp"
 #include "pamor/io/numeric_csv.hpp"
 #include "pamor/motion/features.hpp"
 #include "pamor/motion/motion_csv.hpp"
@@ -8,7 +10,8 @@
 namespace pamor::cli {
 
 int cmd_features(int argc, char** argv) {
-  const Args args(argc, argv, {"--in", "--fps", "--out"}, {"--decode"});
+  const Args args(argc, argv, command_spec("features"));
+  if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
   const std::string in = args.str("--in"), out = args.str("--out");
   if (args.flag("--decode")) {
     if (args.has("--fps")) throw UsageError("--decode reads 20 Hz features; --fps does not apply");
@@ -20,7 +23,7 @@ int cmd_features(int argc, char** argv) {
     return 0;
   }
   const std::string where = in;
-  Motion m = resample(read_motion_csv(in, args.number("--fps", true)), kFeatureFps);
+  Motion m = resample(read_motion_input(in, args.get_double("--fps", Range::positive(kMaxFps))), kFeatureFps);
   if (m.frames.size() < 2) throw Error(where + ": too short: features need at least 2 frames at 20 Hz");
   const auto f = encode_features(m);
   std::vector<double> values;

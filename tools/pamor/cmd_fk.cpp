@@ -1,5 +1,7 @@
 #include "args.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
+#include "motion_input.hpp"
 #include "pamor/io/numeric_csv.hpp"
 #include "pamor/kinematics/forward_kinematics.hpp"
 #include "pamor/motion/motion_csv.hpp"
@@ -7,8 +9,10 @@
 namespace pamor::cli {
 
 int cmd_fk(int argc, char** argv) {
-  const Args args(argc, argv, {"--in", "--fps", "--out"}, {});
-  const Motion m = read_motion_csv(args.str("--in"), args.number("--fps", true));
+  const Args args(argc, argv, command_spec("fk"));
+  if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
+  const std::string out = args.str("--out");
+  const Motion m = read_motion_input(args.str("--in"), args.get_double("--fps", Range::positive(kMaxFps)));
   std::vector<std::string> header;
   for (const char* name : kKeypointNames)
     for (const char* axis : {"_x", "_y", "_z"}) header.push_back(std::string(name) + axis);
@@ -17,7 +21,7 @@ int cmd_fk(int argc, char** argv) {
   values.reserve(m.frames.size() * 3 * kNumKeypoints);
   for (const Pose& p : m.frames)
     for (const Vec3<double>& k : fk.keypoints(p)) values.insert(values.end(), {k.x(), k.y(), k.z()});
-  write_numeric_csv(args.str("--out"), header, values, 3 * kNumKeypoints);
+  write_numeric_csv(out, header, values, 3 * kNumKeypoints);
   return 0;
 }
 

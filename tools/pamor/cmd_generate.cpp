@@ -2,6 +2,7 @@
 #include <string>
 
 #include "args.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
 #include "model_commands.hpp"
 #include "model_preset.hpp"
@@ -9,10 +10,8 @@
 namespace pamor::cli {
 
 int cmd_generate(int argc, char** argv) {
-  const Args args(argc, argv,
-                  {"--model", "--prompt", "--valence", "--arousal", "--seconds", "--seed", "--out", "--fps", "--script",
-                   "--threads", "--tokenizer", "--guidance", "--guidance-steps", "--guidance-rescale", "--batch", "--results", "--boundary-blend"},
-                  {"--no-ground-correction", "--strict-prompt"});
+  const Args args(argc, argv, command_spec("generate"));
+  if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
   // Usage errors before the model is read.
   if (args.has("--batch")) {
     // A batch takes every rollout's conditions from its jobs file.

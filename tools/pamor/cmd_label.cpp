@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "args.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
 #include "pamor/affect/va_labeller.hpp"
 #include "pamor/io/numeric_csv.hpp"
@@ -31,9 +32,11 @@ affect::VaStats read_stats(const std::string& path) {
 }  // namespace
 
 int cmd_label(int argc, char** argv) {
-  const Args args(argc, argv, {"--in", "--fps", "--out", "--stats", "--primitives"}, {});
+  const Args args(argc, argv, command_spec("label"));
+  if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
   const std::string in = args.str("--in"), out = args.str("--out");
-  const double fps = args.number("--fps", true);
+  const double fps = args.get_double("--fps", Range::positive(kMaxFps));
+  if (args.has("--primitives") && args.str("--primitives") == out) throw UsageError("--primitives and --out name the same file");
   const bool with_va = args.has("--stats");
   const affect::VaStats stats = with_va ? read_stats(args.str("--stats")) : affect::VaStats{};
   const std::vector<affect::Cues> rows = affect::compute_cues(frames_at_20hz(in, fps), kFeatureFps, in);
@@ -79,8 +82,9 @@ int cmd_label(int argc, char** argv) {
 }
 
 int cmd_stats(int argc, char** argv) {
-  const Args args(argc, argv, {"--fps", "--out"}, {});
-  const double fps = args.number("--fps", true);
+  const Args args(argc, argv, command_spec("stats"));
+  const double fps = args.get_double("--fps", Range::positive(kMaxFps));
+  const std::string out = args.str("--out");
   if (args.positional().empty()) throw UsageError("give at least one motion CSV");
   std::vector<std::vector<affect::Cues>> clips;
   std::size_t frames = 0;
@@ -89,10 +93,10 @@ int cmd_stats(int argc, char** argv) {
     frames += clips.back().size();
   }
   const affect::VaStats stats = affect::compute_va_stats(clips);
-  AtomicFileWriter w(args.str("--out"));
+  AtomicFileWriter w(out);
   w.stream() << affect::va_stats_to_json(stats) << '\n';
   w.commit();
-  std::printf("pamor stats: %zu clips, %zu frames at 20 Hz -> %s\n", clips.size(), frames, args.str("--out").c_str());
+  std::printf("pamor stats: %zu clips, %zu frames at 20 Hz -> %s\n", clips.size(), frames, out.c_str());
   return 0;
 }
 

@@ -6,7 +6,9 @@
 #include <vector>
 
 #include "args.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
+#include "motion_input.hpp"
 #include "mujoco_assets.hpp"
 #include "pamor/io/numeric_csv.hpp"
 #include "pamor/kinematics/forward_kinematics.hpp"
@@ -15,17 +17,6 @@
 
 namespace pamor::cli {
 namespace {
-
-int int_option(const Args& a, const char* name, int def, int lo, int hi) {
-  if (!a.has(name)) return def;
-  const std::string s = a.str(name);
-  char* end = nullptr;
-  const long v = std::strtol(s.c_str(), &end, 10);
-  if (s.empty() || *end != '\0' || v < lo || v > hi)
-    throw UsageError(std::string(name) + " must be an integer from " + std::to_string(lo) + " to " + std::to_string(hi) +
-                     ", got '" + s + "'");
-  return static_cast<int>(v);
-}
 
 std::vector<std::string> split_list(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -44,37 +35,35 @@ std::vector<std::string> split_list(const std::string& s, char sep) {
 }  // namespace
 
 int cmd_render(int argc, char** argv) {
-  const Args args(argc, argv,
-                  {"--in", "--fps", "--out", "--frames", "--cols", "--size", "--camera", "--overlay", "--overlay-offset",
-                   "--title", "--model"},
-                  {});
+  namespace rd = render_defaults;
+  static_assert(rd::kAzimuth == mujoco::CameraView{}.azimuth && rd::kElevation == mujoco::CameraView{}.elevation &&
+                rd::kDistance == mujoco::CameraView{}.distance);
+  const Args args(argc, argv, command_spec("render"));
   if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
   const std::string in = args.str("--in"), out = args.str("--out");
-  const double fps = args.number("--fps", true);
+  const double fps = args.get_double("--fps", Range::positive(kMaxFps));
   if (out.empty()) throw UsageError("--out needs a file name");
-  const int n = int_option(args, "--frames", 8, 1, 256);
-  const int cols = int_option(args, "--cols", std::min(n, 4), 1, 256);
-  int tile_w = 320, tile_h = 400;
+  const int n = static_cast<int>(args.get_size("--frames", rd::kFrames, 1, rd::kMaxFrames));
+  const int cols = static_cast<int>(args.get_size("--cols", std::min<std::size_t>(std::size_t(n), rd::kColsCap), 1, rd::kMaxCols));
+  int tile_w = static_cast<int>(rd::kTileWidth), tile_h = static_cast<int>(rd::kTileHeight);
   if (args.has("--size")) {
-    const std::vector<double> wh = args.numbers("--size", 'x', 2);
-    if (wh[0] != std::floor(wh[0]) || wh[1] != std::floor(wh[1]) || wh[0] < 16 || wh[1] < 16 || wh[0] > 4096 || wh[1] > 4096)
-      throw UsageError("--size must be WxH with whole numbers from 16 to 4096, got '" + args.str("--size") + "'");
+    const std::vector<long long> wh = args.get_ints("--size", 'x', 2, rd::kMinTile, rd::kMaxTile);
     tile_w = static_cast<int>(wh[0]);
     tile_h = static_cast<int>(wh[1]);
   }
-  if (static_cast<long>(tile_w) * std::min(n, cols) > 16384 || static_cast<long>(tile_h) * ((n + cols - 1) / cols) > 16384)
-    throw UsageError("the sheet would be larger than 16384 pixels a side");
+  if (static_cast<long>(tile_w) * std::min(n, cols) > rd::kMaxSheet || static_cast<long>(tile_h) * ((n + cols - 1) / cols) > rd::kMaxSheet)
+    throw UsageError("the sheet would be larger than " + std::to_string(rd::kMaxSheet) + " pixels a side");
   mujoco::CameraView view;
   if (args.has("--camera")) {
-    const std::vector<double> c = args.numbers("--camera", ',', 3);
+    const std::vector<double> c = args.get_doubles("--camera", ',', 3, Range::any());
     if (!(c[2] > 0)) throw UsageError("--camera distance must be positive");
     view.azimuth = c[0];
     view.elevation = c[1];
     view.distance = c[2];
   }
-  std::array<double, 3> offset{0.0, 1.0, 0.0};
+  std::array<double, 3> offset{rd::kOffsetX, rd::kOffsetY, rd::kOffsetZ};
   if (args.has("--overlay-offset")) {
-    const std::vector<double> o = args.numbers("--overlay-offset", ',', 3);
+    const std::vector<double> o = args.get_doubles("--overlay-offset", ',', 3, Range::any());
     offset = {o[0], o[1], o[2]};
   }
 
@@ -90,15 +79,14 @@ int cmd_render(int argc, char** argv) {
     throw UsageError("--title has " + std::to_string(titles.size()) + " '|'-separated titles for " +
                      std::to_string(inputs.size()) + " clips");
   const int sheet_cols = inputs.size() > 1 ? n : cols;
-  if (static_cast<long>(tile_h) * static_cast<long>(inputs.size()) * ((n + sheet_cols - 1) / sheet_cols) > 16384)
-    throw UsageError("the sheet would be larger than 16384 pixels a side");
+  if (static_cast<long>(tile_h) * static_cast<long>(inputs.size()) * ((n + sheet_cols - 1) / sheet_cols) > rd::kMaxSheet)
+    throw UsageError("the sheet would be larger than " + std::to_string(rd::kMaxSheet) + " pixels a side");
 
   // All input is read and checked before the GL context exists or anything is written.
   std::vector<Motion> clips;
   for (const std::string& path : inputs) {
-    clips.push_back(read_motion_csv(path, fps));
+    clips.push_back(read_motion_input(path, fps));
     const Motion& m = clips.back();
-    if (m.frames.empty()) throw Error(path + ": no frames");
     if (static_cast<std::size_t>(n) > m.frames.size())
       throw Error(path + ": has " + std::to_string(m.frames.size()) + " frames, fewer than --frames " + std::to_string(n));
   }

@@ -3,7 +3,9 @@
 #include <vector>
 
 #include "args.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
+#include "motion_input.hpp"
 #include "pamor/kinematics/forward_kinematics.hpp"
 #include "pamor/motion/motion_csv.hpp"
 #include "pamor/motion/resample.hpp"
@@ -34,17 +36,17 @@ double ground_shift(const Motion& m) {
 }  // namespace
 
 int cmd_resample(int argc, char** argv) {
-  const Args args(argc, argv, {"--in", "--fps", "--fps-out", "--out"}, {"--ground"});
-  const double fps_out = args.number("--fps-out", true);
-  if (!(fps_out > 0.0 && fps_out <= 10000.0)) throw UsageError("--fps-out must be in (0, 10000]");
-  const std::string in = args.str("--in");
-  Motion m = resample(read_motion_csv(in, args.number("--fps", true)), fps_out);
-  if (m.frames.empty()) throw Error(in + ": no frames");
+  const Args args(argc, argv, command_spec("resample"));
+  if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
+  const double fps_out = args.get_double("--fps-out", Range::positive(kMaxFps));
+  const std::string in = args.str("--in"), out = args.str("--out");
+  Motion m = resample(read_motion_input(in, args.get_double("--fps", Range::positive(kMaxFps))), fps_out);
+  if (m.frames.empty()) throw Error(in + ": no frames at " + number_text(fps_out) + " fps");
   if (args.flag("--ground")) {
     const double dz = ground_shift(m);
     for (Pose& p : m.frames) p.root_pos.z() += dz;
   }
-  write_motion_csv(args.str("--out"), m);
+  write_motion_csv(out, m);
   return 0;
 }
 

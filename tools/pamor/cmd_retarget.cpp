@@ -1,17 +1,14 @@
 // pamor retarget: human BVH (Bandai-Namco skeleton) -> G1 motion CSV, one clip or a batch.
 #include <algorithm>
-#include <atomic>
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <map>
-#include <mutex>
-#include <set>
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "args.hpp"
+#include "batch_runner.hpp"
+#include "command_table.hpp"
 #include "commands.hpp"
 #include "pamor/io/json.hpp"
 #include "pamor/io/numeric_csv.hpp"
@@ -59,24 +56,16 @@ std::string stem_of(const std::string& path) {
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
 }
 
-struct ClipOutcome {
-  bool done = false, ok = false;
-  std::string error;
-  retarget::QualityMetrics quality;
-};
-
 int run_batch(const Args& args) {
   for (const char* o : {"--in", "--out", "--report", "--targets"})
     if (args.has(o)) throw UsageError(std::string(o) + " is for a single clip; --batch writes into --out-dir");
   const std::string list_path = args.str("--batch");
   const std::string dir = args.str("--out-dir");
-  const double fps_out = args.has("--fps-out") ? args.number("--fps-out", true) : 20.0;
-  int threads = 1;
-  if (args.has("--threads")) {
-    const double t = args.number("--threads", true);
-    if (t != double(int(t)) || t > 256) throw UsageError("--threads must be a whole number from 1 to 256");
-    threads = int(t);
-  }
+  const double fps_out = args.get_double("--fps-out", retarget_defaults::kFpsOut, Range::positive(kMaxFps));
+  BatchOptions batch;
+  batch.threads = args.get_size("--threads", retarget_defaults::kThreads, 1, kMaxBatchThreads);
+  batch.progress = "pamor retarget";
+  batch.unit = "clips";
   std::ifstream list(list_path);
   if (!list) throw Error(list_path + ": cannot open for reading");
   std::vector<std::string> paths;
@@ -99,38 +88,11 @@ int run_batch(const Args& args) {
     AtomicFileWriter probe(dir + "/.pamor_write_probe");
   }
 
-  std::vector<ClipOutcome> outcome(paths.size());
-  std::atomic<std::size_t> next{0};
-  std::mutex progress_mutex;
-  std::size_t finished = 0;
-  const auto start = std::chrono::steady_clock::now();
-  auto worker = [&] {
-    for (;;) {
-      const std::size_t i = next.fetch_add(1);
-      if (i >= paths.size()) return;
-      ClipOutcome& o = outcome[i];
-      const std::string base = dir + "/" + stem_of(paths[i]);
-      try {
-        o.quality = retarget_file(paths[i], base + ".csv", base + ".report.json", "", fps_out);
-        o.ok = true;
-      } catch (const std::exception& e) {
-        o.error = e.what();
-      }
-      o.done = true;
-      const std::lock_guard<std::mutex> lock(progress_mutex);
-      ++finished;
-      const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      const double rate = double(finished) / std::max(s, 1e-9);
-      std::fprintf(stderr, "\rpamor retarget: %zu/%zu clips, %.1f clips/s, ETA %.0f s   ", finished, paths.size(), rate,
-                   double(paths.size() - finished) / rate);
-      if (!o.ok) std::fprintf(stderr, "\npamor retarget: %s\n", o.error.c_str());
-    }
-  };
-  std::vector<std::thread> pool;
-  for (int t = 0; t < threads; ++t) pool.emplace_back(worker);
-  for (std::thread& t : pool) t.join();
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  std::fprintf(stderr, "\n");
+  const BatchResult<retarget::QualityMetrics> outcome = run_jobs<retarget::QualityMetrics>(paths.size(), batch, [&](std::size_t i) {
+    const std::string base = dir + "/" + stem_of(paths[i]);
+    return retarget_file(paths[i], base + ".csv", base + ".report.json", "", fps_out);
+  });
+  const double wall = outcome.wall_s;
 
   // Summary: counts, pass/fail per check, mean/max of every metric over the clips that ran.
   using json::Value;
@@ -141,18 +103,19 @@ int run_batch(const Args& args) {
   std::vector<std::string> metric_order;
   Value::Array errors, failed_clips;
   for (std::size_t i = 0; i < paths.size(); ++i) {
-    const ClipOutcome& o = outcome[i];
-    if (!o.ok) {
+    const JobOutcome<retarget::QualityMetrics>& o = outcome.jobs[i];
+    if (!o.ok()) {
       errors.push_back(Value::from_object({{"path", Value::from_string(paths[i])}, {"error", Value::from_string(o.error)}}));
       continue;
     }
     ++ok;
-    frames_in += o.quality.frames_in;
-    frames_out += o.quality.frames_out;
-    const bool p = retarget::quality_pass(o.quality);
+    const retarget::QualityMetrics& quality = *o.result;
+    frames_in += quality.frames_in;
+    frames_out += quality.frames_out;
+    const bool p = retarget::quality_pass(quality);
     pass += p ? 1 : 0;
     if (!p) failed_clips.push_back(Value::from_string(stem_of(paths[i])));
-    for (const retarget::QualityCheck& c : retarget::quality_checks(o.quality)) {
+    for (const retarget::QualityCheck& c : retarget::quality_checks(quality)) {
       if (!per_check.count(c.name)) check_order.push_back(c.name);
       auto& pc = per_check[c.name];
       (c.pass() ? pc.first : pc.second) += 1;
@@ -177,7 +140,7 @@ int run_batch(const Args& args) {
                                             {"frames_in", Value::from_number(double(frames_in))},
                                             {"frames_out", Value::from_number(double(frames_out))},
                                             {"fps_out", Value::from_number(fps_out)},
-                                            {"threads", Value::from_number(double(threads))},
+                                            {"threads", Value::from_number(double(outcome.threads))},
                                             {"wall_time_s", Value::from_number(wall)},
                                             {"checks", Value::from_object(std::move(checks))},
                                             {"metrics", Value::from_object(std::move(metrics))},
@@ -186,18 +149,18 @@ int run_batch(const Args& args) {
   write_json(dir + "/summary.json", summary);
   std::printf("pamor retarget: %zu clips in %.1f s: %zu retargeted (%zu pass all checks), %zu errors -> %s/summary.json\n",
               paths.size(), wall, ok, pass, paths.size() - ok, dir.c_str());
-  return ok == paths.size() ? 0 : 1;
+  return outcome.exit_status();
 }
 
 }  // namespace
 
 int cmd_retarget(int argc, char** argv) {
-  const Args args(argc, argv, {"--in", "--out", "--fps-out", "--report", "--targets", "--batch", "--out-dir", "--threads"}, {});
+  const Args args(argc, argv, command_spec("retarget"));
   if (!args.positional().empty()) throw UsageError("unexpected argument '" + args.positional().front() + "'");
   if (args.has("--batch") || args.has("--out-dir")) return run_batch(args);
   if (args.has("--threads")) throw UsageError("--threads is for --batch");
   const std::string in = args.str("--in"), out = args.str("--out");
-  const double fps_out = args.has("--fps-out") ? args.number("--fps-out", true) : 20.0;
+  const double fps_out = args.get_double("--fps-out", retarget_defaults::kFpsOut, Range::positive(kMaxFps));
   const retarget::QualityMetrics q = retarget_file(in, out, args.has("--report") ? args.str("--report") : "",
                                                    args.has("--targets") ? args.str("--targets") : "", fps_out);
   std::printf("pamor retarget: %s: %zu frames at %.4g fps -> %zu frames at %.4g fps, %s\n", in.c_str(), q.frames_in, q.fps_in,

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "args.hpp"
+#include "command_table.hpp"
 #include "generate_jobs.hpp"
 #include "model_commands.hpp"
 #include "pamor/affect/va_labeller.hpp"
@@ -30,6 +31,11 @@ namespace pamor::cli {
 namespace generate_detail {
 
 inline constexpr double kPrimitiveSeconds = double(model::kFutureFrames) / kFeatureFps;  // 0.4 s
+
+// The defaults and limits `pamor generate --help` states (command_table.hpp) are the model's.
+static_assert(generate_defaults::kFps == kFeatureFps);
+static_assert(generate_defaults::kBoundaryBlend == model::kFutureFrames && generate_defaults::kMaxBoundaryBlend == model::kFutureFrames);
+static_assert(generate_defaults::kMaxGuidanceSteps == model::kSampleSteps);
 
 /// One change of the conditions, applied at the first primitive that starts at or after `t`.
 struct Edit {
@@ -82,12 +88,6 @@ inline std::vector<Edit> read_script(const std::string& path) {
   return edits;
 }
 
-inline double unit_value(const Args& args, const char* name, double fallback) {
-  if (!args.has(name)) return fallback;
-  const double v = args.number(name, false);
-  if (!(v >= -1.0 && v <= 1.0)) throw UsageError(std::string(name) + " must be in [-1, 1]");
-  return v;
-}
 
 inline Pose to_double(const RobotPose<float>& p) {
   Pose d;
@@ -252,10 +252,11 @@ inline std::string result_line(std::size_t i, const GenerateJob& job, const diff
 /// The generator's options from the command line, the same in single and batch mode.
 template <class Preset> typename Generator<Preset>::Options generator_options(const Args& args) {
   typename Generator<Preset>::Options opt;
-  opt.threads = std::size_t(args.integer("--threads", 1, 1, 64));
+  namespace gd = generate_defaults;
+  opt.threads = args.get_size("--threads", gd::kThreads, 1, kMaxThreads);
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
   opt.ground_correction = !args.flag("--no-ground-correction");
-  opt.boundary_blend_frames = std::size_t(args.integer("--boundary-blend", 8, 0, static_cast<long long>(model::kFutureFrames)));
+  opt.boundary_blend_frames = args.get_size("--boundary-blend", gd::kBoundaryBlend, 0, gd::kMaxBoundaryBlend);
   opt.strict_prompts = args.flag("--strict-prompt");
   return opt;
 }
@@ -266,7 +267,7 @@ template <class Preset> int run_generate_batch(const Args& args) {
   const std::string jobs_path = args.str("--batch");
   const std::vector<GenerateJob> jobs = read_jobs(jobs_path);  // all of it checked before the model loads
   const typename Generator<Preset>::Options opt = generator_options<Preset>(args);
-  const double fps_out = args.has("--fps") ? args.number("--fps", true) : kFeatureFps;
+  const double fps_out = args.get_double("--fps", generate_defaults::kFps, Range::positive(kMaxFps));
   auto gen = Generator<Preset>::load(args.str("--model"), opt);
   const diffusion::Guidance model_guidance = gen->guidance();
   std::vector<std::string> prompts;
@@ -304,20 +305,20 @@ template <class Preset> int run_generate_batch(const Args& args) {
 template <class Preset> int run_generate(const Args& args) {
   using namespace generate_detail;
   if (args.has("--batch")) return run_generate_batch<Preset>(args);
+  namespace gd = generate_defaults;
   const typename Generator<Preset>::Options opt = generator_options<Preset>(args);
   std::vector<double> guidance;
-  if (args.has("--guidance")) {
-    guidance = args.numbers("--guidance", ',', 3);
-    for (double w : guidance)
-      if (!(w >= 0.0 && w <= 20.0)) throw UsageError("--guidance weights must be in [0, 20], got '" + args.str("--guidance") + "'");
-  }
-  const long long guidance_steps = args.integer("--guidance-steps", 0, 1, (long long)model::kSampleSteps);  // 0: absent
-  double guidance_rescale = -1.0;                                                                       // < 0: absent
-  if (args.has("--guidance-rescale")) {
-    guidance_rescale = args.number("--guidance-rescale", false);
-    if (!(guidance_rescale >= 0.0 && guidance_rescale <= 1.0))
-      throw UsageError("--guidance-rescale must be in [0, 1], got '" + args.str("--guidance-rescale") + "'");
-  }
+  if (args.has("--guidance")) guidance = args.get_doubles("--guidance", ',', 3, Range::closed(0.0, gd::kMaxGuidance));
+  const long long guidance_steps = args.get_int("--guidance-steps", 0, 1, (long long)gd::kMaxGuidanceSteps);  // 0: absent
+  const double guidance_rescale = args.get_double("--guidance-rescale", -1.0, Range::closed(0.0, 1.0));    // < 0: absent
+  // Every option is checked before the model loads.
+  const double seconds = args.get_double("--seconds", gd::kSeconds, Range::positive(gd::kMaxSeconds));
+  const double fps_out = args.get_double("--fps", gd::kFps, Range::positive(kMaxFps));
+  const double valence = args.get_double("--valence", 0.0, Range::closed(-1.0, 1.0));
+  const double arousal = args.get_double("--arousal", 0.0, Range::closed(-1.0, 1.0));
+  const std::uint64_t seed = std::uint64_t(args.get_int("--seed", gd::kSeed, 0, gd::kMaxSeed));
+  const std::string out = args.str("--out");
+  const std::vector<Edit> edits = args.has("--script") ? read_script(args.str("--script")) : std::vector<Edit>{};
   const std::string model_dir = args.str("--model");
   auto gen = Generator<Preset>::load(model_dir, opt);
   // What is not given stays the model's default (the manifest's diffusion.guidance).
@@ -327,15 +328,12 @@ template <class Preset> int run_generate(const Args& args) {
   if (guidance_rescale >= 0.0) g.rescale = float(guidance_rescale);
   gen->set_guidance(g);
 
-  const double seconds = args.has("--seconds") ? args.number("--seconds", true) : 10.0;
-  if (seconds > 24 * 3600.0) throw UsageError("--seconds must be at most 86400");
   RolloutSpec spec;
   spec.primitives = primitives_for(seconds);
-  const double fps_out = args.has("--fps") ? args.number("--fps", true) : kFeatureFps;
-  if (args.has("--script")) spec.edits = read_script(args.str("--script"));
+  spec.edits = edits;
   spec.prompt = args.str("--prompt");
-  spec.valence = unit_value(args, "--valence", 0.0), spec.arousal = unit_value(args, "--arousal", 0.0);
-  spec.seed = std::uint64_t(args.integer("--seed", 1, 0, (1LL << 53)));
+  spec.valence = valence, spec.arousal = arousal;
+  spec.seed = seed;
   std::vector<std::string> prompts{spec.prompt};
   for (const Edit& e : spec.edits)
     if (!e.prompt.empty()) prompts.push_back(e.prompt);
@@ -359,7 +357,7 @@ template <class Preset> int run_generate(const Args& args) {
               "min %.1f / median %.1f / max %.1f (%zu thread%s)\n",
               spec.primitives, double(spec.primitives) * kPrimitiveSeconds, r.clamped, lift, ms[0], ms[1], ms[2], opt.threads,
               opt.threads == 1 ? "" : "s");
-  write_motion_csv(args.str("--out"), fps_out == kFeatureFps ? r.motion : resample(r.motion, fps_out));
+  write_motion_csv(out, fps_out == kFeatureFps ? r.motion : resample(r.motion, fps_out));
   return 0;
 }
 
