@@ -364,7 +364,7 @@ TEST(GenerateCli, BadInputFailsCleanly) {
       {ok + " --script " + dir.write("s5.json", "[{\"t\": 1}]"), 1, "changes nothing"},
       {ok + " --script " + dir.write("s6.json", "[{\"t\": 1, \"valence\": 0"), 1, "s6.json"},
       {ok + " --guidance 5,2", 2, "--guidance needs 3 numbers"},
-      {ok + " --guidance 5,2,-1", 2, "--guidance weights must be in [0, 20]"},
+      {ok + " --guidance 5,2,-1", 2, "--guidance: each number must be in [0, 20]"},
       {ok + " --guidance 5,2,nan", 2, "--guidance needs 3 numbers"},
       {ok + " --guidance-steps 0", 2, "--guidance-steps must be in [1, 10], got 0"},
       {ok + " --guidance-steps 11", 2, "--guidance-steps must be in [1, 10], got 11"},
