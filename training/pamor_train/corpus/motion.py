@@ -1,4 +1,4 @@
-"""G1 motion clips as numpy arrays (DESIGN 2.2: 36 columns, root xyz, quaternion xyzw, 29 joints)
+"""G1 motion clips as numpy arrays (docs/design.md §2: 36 columns, root xyz, quaternion xyzw, 29 joints)
 and the two corpus operations on them: cutting segments and chaining segments with transitions."""
 import os
 from typing import List
@@ -37,7 +37,7 @@ def quat_mul(a: np.ndarray, b: np.ndarray) -> np.ndarray:
 
 
 def yaw(q: np.ndarray) -> np.ndarray:
-    """ψ of R = Rz(ψ)·Ry(φ)·Rx(ρ) (DESIGN 2.1) from xyzw quaternions."""
+    """ψ of R = Rz(ψ)·Ry(φ)·Rx(ρ) (docs/design.md §1) from xyzw quaternions."""
     x, y, z, w = np.moveaxis(q, -1, 0)
     return np.arctan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
 
