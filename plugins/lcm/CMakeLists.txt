@@ -1,12 +1,45 @@
-# pamor::lcm: LCM transport for generated motion (planned). Needs liblcm-dev (pkg-config `lcm`).
-# Once written, the whole plugin is:
-#   pamor_add_plugin(lcm SOURCES src/<...>.cpp DEPENDS PkgConfig::LCM TESTS tests/test_<...>.cpp)
-find_package(PkgConfig QUIET)
-if(PkgConfig_FOUND)
-  pkg_check_modules(LCM QUIET lcm)
-endif()
-if(NOT LCM_FOUND)
-  pamor_skip_plugin(lcm "LCM not found (apt-get install liblcm-dev)")
+# pamor::lcm: the LCM transport (docs/lcm.md). The message types are the .lcm files in types/,
+# turned into C++ by lcm-gen at build time (never committed); the library adds the stream sinks,
+# the command receiver, the conversions and the frame-log reader `pamor log2csv` uses.
+include(${CMAKE_CURRENT_SOURCE_DIR}/PamorFindLcm.cmake)
+if(NOT PAMOR_LCM_FOUND OR NOT PAMOR_LCM_GEN)
+  pamor_skip_plugin(lcm "LCM or lcm-gen not found (apt-get install liblcm-dev liblcm-bin)")
   return()
 endif()
-pamor_skip_plugin(lcm "LCM ${LCM_VERSION} found, but the transport is not implemented yet: nothing to build")
+
+# lcm-gen writes <hpath>/pamor/<type>.hpp; the headers are moved to pamor/lcm/types/ so that they
+# sit in the plugin's own include folder, here and when installed. They include only LCM's own
+# lcm_coretypes.h, never each other.
+set(PAMOR_LCM_TYPES frame_t command_t status_t)
+set(_gen_root ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(_gen_dir ${_gen_root}/pamor/lcm/types)
+set(_lcm_files "")
+set(_hpp_files "")
+foreach(type IN LISTS PAMOR_LCM_TYPES)
+  set(lcm_file ${CMAKE_CURRENT_SOURCE_DIR}/types/${type}.lcm)
+  add_custom_command(
+    OUTPUT ${_gen_dir}/${type}.hpp
+    COMMAND ${PAMOR_LCM_GEN} -x --cpp-std c++11 --cpp-hpath ${CMAKE_CURRENT_BINARY_DIR}/lcm-gen ${lcm_file}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${_gen_dir}
+    COMMAND ${CMAKE_COMMAND} -E copy ${CMAKE_CURRENT_BINARY_DIR}/lcm-gen/pamor/${type}.hpp ${_gen_dir}/${type}.hpp
+    DEPENDS ${lcm_file}
+    COMMENT "lcm-gen ${type}.lcm"
+    VERBATIM)
+  list(APPEND _lcm_files ${lcm_file})
+  list(APPEND _hpp_files ${_gen_dir}/${type}.hpp)
+endforeach()
+add_custom_target(pamor_lcm_types DEPENDS ${_hpp_files})
+
+pamor_add_plugin(lcm
+  SOURCES src/messages.cpp src/sinks.cpp src/command_receiver.cpp src/frame_log.cpp ${_hpp_files}
+  DEPENDS pamor_deps::lcm
+  PACKAGE_DEPENDENCIES ${CMAKE_CURRENT_SOURCE_DIR}/pamor_lcmDependencies.cmake
+  TESTS tests/test_messages.cpp tests/test_frame_log.cpp)
+add_dependencies(pamor_lcm pamor_lcm_types)
+# Generated code is LCM's, not ours: a system include, so the project's warnings do not apply to it.
+target_include_directories(pamor_lcm SYSTEM PUBLIC $<BUILD_INTERFACE:${_gen_root}>)
+install(DIRECTORY ${_gen_dir} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pamor/lcm)
+install(FILES PamorFindLcm.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
+# The message definitions, for users who generate the types for another language (docs/lcm.md).
+install(FILES ${_lcm_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/pamor/lcm)
+
