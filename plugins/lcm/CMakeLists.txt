@@ -43,3 +43,21 @@ install(FILES PamorFindLcm.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor
 # The message definitions, for users who generate the types for another language (docs/lcm.md).
 install(FILES ${_lcm_files} DESTINATION ${CMAKE_INSTALL_DATADIR}/pamor/lcm)
 
+if(PAMOR_BUILD_TESTS)
+  # pamor send / log2csv / serve through the built program (defined after the plugins).
+  if(PAMOR_BUILD_TOOLS)
+    pamor_add_test(test_lcm_cli tests/test_cli_lcm.cpp LIBRARIES pamor::lcm)
+    target_compile_definitions(test_lcm_cli PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>")
+    add_dependencies(test_lcm_cli pamor)
+    # The end-to-end run over UDP multicast, only inside a private network namespace (docs/lcm.md).
+    find_program(PAMOR_LCM_LOGGER lcm-logger)
+    if(NOT PAMOR_LCM_LOGGER)
+      pamor_add_skipped_test(lcm_end_to_end "lcm-logger not found (apt-get install liblcm-bin)")
+    else()
+      add_test(NAME lcm_end_to_end
+        COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/end_to_end.sh $<TARGET_FILE:pamor> ${PAMOR_LCM_LOGGER}
+                ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_BINARY_DIR}/end_to_end)
+      set_tests_properties(lcm_end_to_end PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS lcm)
+    endif()
+  endif()
+endif()

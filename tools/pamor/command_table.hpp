@@ -57,6 +57,16 @@ inline constexpr double kFpsOut = 20.0;
 inline constexpr std::size_t kThreads = 1;
 }  // namespace retarget_defaults
 
+namespace lcm_defaults {  // pamor::lcm (plugins/lcm/include/pamor/lcm/messages.hpp)
+inline const char* const kUrl = "udpm://239.255.76.67:7667?ttl=0";
+inline const char* const kFrameChannel = "PAMOR_FRAME";
+inline const char* const kStatusChannel = "PAMOR_STATUS";
+inline const char* const kCommandChannel = "PAMOR_COMMAND";
+inline constexpr double kLogFps = 20.0;  ///< log2csv: kFeatureFps, what `pamor label` reads
+inline constexpr double kRate = 50.0, kMinRate = 20.0, kMaxRate = 1000.0;  ///< serve (runtime::Player)
+inline constexpr double kMaxDuration = 7 * 24 * 3600.0;
+}  // namespace lcm_defaults
+
 namespace table_detail {
 
 inline std::string num(double v) { return number_text(v); }
@@ -267,6 +277,66 @@ inline std::vector<CommandSpec> make_table() {
                 {"--threads", "N", "--batch only: N clips in parallel, 1.." + batch_threads_max + " (default " +
                                        std::to_string(retarget_defaults::kThreads) + ")"}},
                retarget_checks()});
+
+  namespace ld = lcm_defaults;
+  const OptionSpec lcm_url{"--lcm-url", "URL", std::string("the LCM provider (default ") + ld::kUrl +
+                                                   ": this host only;\non a robot's network ttl=255, see docs/lcm.md)"};
+  t.push_back({"send",
+               "pamor send [--lcm-url URL] [--channel C] (--prompt P | --valence V | --arousal A | --guidance T,V,A | --hold | "
+               "--resume | --reset | --stop)...",
+               "send one command to a running 'pamor serve' over LCM (LCM plugin)",
+               {lcm_url,
+                {"--channel", "C", std::string("the command channel (default ") + ld::kCommandChannel + ")"},
+                {"--prompt", "P", "the new action in words, 1..255 bytes of UTF-8"},
+                {"--valence", "V", "the new valence in [-1, 1]"},
+                {"--arousal", "A", "the new arousal in [-1, 1]"},
+                {"--guidance", "T,V,A", "the new text, valence and arousal guidance weights, each in [0, " +
+                                            num(generate_defaults::kMaxGuidance) + "]"},
+                {"--hold", "", "stop moving at the next primitive boundary and hold the pose"},
+                {"--resume", "", "after --hold: generate again from the held pose"},
+                {"--reset", "", "start again from the standing pose"},
+                {"--stop", "", "hold, then end the stream ('pamor serve' exits)"}},
+               "  The options given go into one pamor.command_t (at most one of --hold, --resume, --reset, --stop,\n"
+               "  applied after the values). The message is sent once; LCM does not acknowledge it: watch\n"
+               "  the frames' command counter or the status channel (docs/lcm.md).\n"});
+
+  t.push_back({"log2csv", "pamor log2csv IN.lcmlog --out M.csv [--channel C] [--fps F] [--stream S.csv]",
+               "the frames of a recorded stream (lcm-logger) as a motion CSV (LCM plugin)",
+               {{"--out", "M.csv", "the motion CSV (36 columns) at --fps; a gap in the sequence is interpolated"},
+                {"--channel", "C", std::string("the frame channel (default ") + ld::kFrameChannel + ")"},
+                {"--fps", "F", "the rate of the CSV, in (0, " + num(kMaxFps) + "] (default " + num(ld::kLogFps) +
+                                   ", what 'pamor label' reads);\nthe stream's own rate keeps every frame as sent"},
+                {"--stream", "S.csv", "also one row per frame received: sequence,utime,primitive,state,valence,arousal,\n"
+                                      "valence_measured,arousal_measured,command"}},
+               "  The stream's rate is the status messages' rate_hz when the log has any, else the one measured\n"
+               "  from the frames' utime. Prints the frames read, the rate, the gaps in the sequence and what was\n"
+               "  skipped (other channels, other types, frames out of order). A truncated or corrupt log is an\n"
+               "  error (exit 1) and leaves no CSV.\n"});
+
+  t.push_back({"serve",
+               "pamor serve --model DIR --transport lcm --prompt P [--valence V] [--arousal A] [--lcm-url URL] [--rate HZ] "
+               "[--seed N] [--threads N] [--duration S] [--frame-channel C] [--command-channel C] [--status-channel C]",
+               "generate in real time and stream the frames over LCM, taking commands while it runs (LCM plugin)",
+               {{"--model", "DIR", "a model folder (weights/pamor-small); checked against its manifest"},
+                {"--transport", "lcm", "how the stream leaves the process (lcm: the only one so far)"},
+                {"--prompt", "P", "the first action in words"},
+                {"--valence", "V", "the first valence in [-1, 1] (default 0)"},
+                {"--arousal", "A", "the first arousal in [-1, 1] (default 0)"},
+                lcm_url,
+                {"--rate", "HZ", "frames per second, in [" + num(ld::kMinRate) + ", " + num(ld::kMaxRate) + "] (default " +
+                                     num(ld::kRate) + ")"},
+                {"--seed", "N", "the noise seed, a whole number in [0, 2^53] (default " + std::to_string(generate_defaults::kSeed) + ")"},
+                {"--threads", "N", "threads for the networks, 1.." + threads_max + " (default " +
+                                       std::to_string(generate_defaults::kThreads) + ")"},
+                {"--duration", "S", "stop after S seconds, at most " + num(ld::kMaxDuration) + " (default: until a stop command,\nSIGINT or SIGTERM)"},
+                {"--frame-channel", "C", std::string("frames (pamor.frame_t) go here (default ") + ld::kFrameChannel + ")"},
+                {"--command-channel", "C", std::string("commands (pamor.command_t) are read here (default ") + ld::kCommandChannel + ")"},
+                {"--status-channel", "C", std::string("status (pamor.status_t) goes here, per primitive and at exit (default ") +
+                                              ld::kStatusChannel + ")"}},
+               "  Prints one line per primitive: its index, generation time, the commanded and measured\n"
+               "  valence/arousal and the deadline misses so far. SIGINT or SIGTERM ends the stream: a final\n"
+               "  status is published and it exits 0. Bad command messages are dropped and named on stderr.\n"
+               "  See docs/lcm.md.\n"});
   return t;
 }
 

@@ -18,5 +18,10 @@ int cmd_retarget(int argc, char** argv);
 // they report that and return 2 (cmd_mujoco_missing.cpp).
 int cmd_check(int argc, char** argv);
 int cmd_render(int argc, char** argv);
+// LCM plugin commands; in a build without the plugin they report that and return 2
+// (cmd_lcm_missing.cpp).
+int cmd_send(int argc, char** argv);
+int cmd_log2csv(int argc, char** argv);
+int cmd_serve(int argc, char** argv);
 
 }  // namespace pamor::cli

@@ -23,6 +23,7 @@ const Runner kRunners[] = {
     {"stats", pamor::cli::cmd_stats},   {"resample", pamor::cli::cmd_resample}, {"generate", pamor::cli::cmd_generate},
     {"info", pamor::cli::cmd_info},     {"check", pamor::cli::cmd_check},       {"render", pamor::cli::cmd_render},
     {"bench", pamor::cli::cmd_bench},   {"quantize", pamor::cli::cmd_quantize}, {"retarget", pamor::cli::cmd_retarget},
+    {"send", pamor::cli::cmd_send},     {"log2csv", pamor::cli::cmd_log2csv},   {"serve", pamor::cli::cmd_serve},
 };
 
 void print_overview() {

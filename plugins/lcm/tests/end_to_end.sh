@@ -1,0 +1,86 @@
+#!/bin/sh
+# End-to-end over UDP multicast (docs/lcm.md, "Testing"): lcm-logger records while `pamor serve`
+# streams the shipped small model at 50 Hz for about 4 s and `pamor send` changes the valence
+# half-way; serve is ended with SIGTERM, the logger with SIGINT; `pamor log2csv` reads the log
+# back. Checks: the frame rate from utime within 1 % of 50 Hz, no gap in the sequence, the
+# command's effect (the frames' command counter goes up and the commanded valence changes from
+# some frame on, for good), and serve's exit status 0 on SIGTERM.
+#
+# All of it runs inside a private network namespace (unshare -n) with only lo, set up for
+# multicast, so not a packet reaches a real network, not even the IGMP join; where a namespace
+# cannot be made the test is skipped (exit 77) with the reason.
+#
+# usage: end_to_end.sh PAMOR LCM_LOGGER MODEL_DIR WORK_DIR
+set -u
+PAMOR=$1 LOGGER=$2 MODEL=$3 WORK=$4
+skip() { echo "lcm_end_to_end: skipped: $*"; exit 77; }
+fail() { echo "lcm_end_to_end: FAILED: $*"; [ -f "$WORK/serve.out" ] && sed 's/^/  serve| /' "$WORK/serve.out" | tail -20; exit 1; }
+
+if [ "${PAMOR_E2E_INSIDE:-}" != 1 ]; then
+  command -v unshare >/dev/null || skip "unshare not found (util-linux)"
+  command -v ip >/dev/null || skip "ip not found (iproute2)"
+  if unshare -n true 2>/dev/null; then ns="unshare -n"
+  elif unshare -r -n true 2>/dev/null; then ns="unshare -r -n"
+  else skip "cannot make a private network namespace here (unshare -n is not permitted)"; fi
+  exec env PAMOR_E2E_INSIDE=1 $ns sh "$0" "$@"
+fi
+
+# Inside the namespace: lo only, with the multicast route on it.
+ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo || skip "cannot set up lo for multicast in the namespace"
+[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ] || fail "the namespace has an interface besides lo"
+URL='udpm://239.255.76.67:7667?ttl=0'
+rm -rf "$WORK" && mkdir -p "$WORK" || fail "cannot make $WORK"
+LOG=$WORK/stream.lcmlog
+
+"$LOGGER" -f --lcm-url="$URL" "$LOG" >"$WORK/logger.out" 2>&1 &
+logger_pid=$!
+sleep 0.5
+"$PAMOR" serve --model "$MODEL" --transport lcm --lcm-url "$URL" --rate 50 --prompt "walk forward" --valence -0.5 --arousal 0 \
+  >"$WORK/serve.out" 2>&1 &
+serve_pid=$!
+# Model loading takes a moment: count the 4 s from the first primitive printed.
+i=0
+until grep -q '^primitive' "$WORK/serve.out" 2>/dev/null; do
+  if ! kill -0 $serve_pid 2>/dev/null; then
+    wait $serve_pid; rc=$?
+    kill -INT $logger_pid; wait $logger_pid
+    grep -q 'no runtime player' "$WORK/serve.out" && skip "this pamor has no 'serve' (no runtime player when configured)"
+    fail "serve exited with $rc before streaming"
+  fi
+  i=$((i + 1)); [ $i -lt 600 ] || { kill -KILL $serve_pid; fail "no primitive within 60 s"; }
+  sleep 0.1
+done
+sleep 2
+"$PAMOR" send --lcm-url "$URL" --valence 0.8 >"$WORK/send.out" 2>&1 || fail "pamor send failed: $(cat "$WORK/send.out")"
+sleep 2
+kill -TERM $serve_pid
+wait $serve_pid; serve_rc=$?
+sleep 0.3
+kill -INT $logger_pid
+wait $logger_pid
+[ $serve_rc -eq 0 ] || fail "serve exited with $serve_rc on SIGTERM (expected 0)"
+grep -q '^stopped (signal)' "$WORK/serve.out" || fail "serve did not report a stop by signal"
+
+"$PAMOR" log2csv "$LOG" --out "$WORK/motion.csv" --stream "$WORK/stream.csv" >"$WORK/log2csv.out" 2>&1 ||
+  fail "log2csv: $(cat "$WORK/log2csv.out")"
+cat "$WORK/log2csv.out"
+grep -q '^gaps: 0 ' "$WORK/log2csv.out" || fail "the sequence has gaps: $(grep '^gaps' "$WORK/log2csv.out")"
+[ "$(wc -l <"$WORK/motion.csv")" -ge 60 ] || fail "the motion CSV has fewer than 60 frames at 20 Hz"
+
+# stream.csv: sequence,utime,primitive,state,valence,arousal,valence_measured,arousal_measured,command
+awk -F, 'NR == 1 { next }
+  NR == 2 { s0 = $1; u0 = $2; v0 = $5; c0 = $9 }
+  NR > 2 && $1 != prev + 1 { printf "gap after sequence %d\n", prev; bad = 1 }
+  { if (NR > 2 && changed && ($5 < 0.79 || $5 > 0.81)) { printf "valence went back at sequence %d\n", $1; bad = 1 }
+    if (!changed && $5 > 0.79 && $5 < 0.81) { changed = 1; at = $1 }
+    prev = $1; u = $2; c = $9; n++ }
+  END {
+    rate = (prev - s0) * 1e6 / (u - u0)
+    printf "frames %d, rate from utime %.3f Hz, valence %.2f -> 0.8 from sequence %s, command counter %d -> %d\n", n, rate, v0, at, c0, c
+    if (n < 150) { print "fewer than 150 frames"; bad = 1 }
+    if (rate < 49.5 || rate > 50.5) { print "rate not within 1 % of 50 Hz"; bad = 1 }
+    if (v0 > -0.49 || v0 < -0.51) { print "first frame not at valence -0.5"; bad = 1 }
+    if (!changed) { print "the commanded valence never became 0.8"; bad = 1 }
+    if (c <= c0) { print "the command counter did not go up"; bad = 1 }
+    exit bad }' "$WORK/stream.csv" || fail "the recorded stream"
+echo "lcm_end_to_end: passed"
