@@ -23,8 +23,9 @@
 // - Live commands are clamped to their range; non-finite ones are refused (the previous value is
 //   kept); either is counted in the next Primitive. Joint angles are clamped to the URDF limits.
 // Per frame: decode, blend into the previous motion (motion/boundary_blend.hpp), clamp to the
-// joint limits, lift onto the floor (kinematics/ground_contact.hpp); the model's features and
-// the history fed back to it are never altered by the last three.
+// joint limits, lift onto the floor (kinematics/ground_contact.hpp), pin the planted feet
+// (kinematics/stance_foot.hpp); the model's features and the history fed back to it are never
+// altered by the last four.
 #pragma once
 
 #include <array>
@@ -39,6 +40,7 @@
 #include "pamor/diffusion/composer.hpp"
 #include "pamor/kinematics/forward_kinematics.hpp"
 #include "pamor/kinematics/ground_contact.hpp"
+#include "pamor/kinematics/stance_foot.hpp"
 #include "pamor/motion/boundary_blend.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/model/mvae.hpp"
@@ -71,11 +73,13 @@ struct Primitive {
   /// pelvis 0.793 m above the origin); `features` are zero and `index` does not advance.
   PrimitiveStatus status = PrimitiveStatus::no_start_pose;
   std::uint64_t index = 0;                                            ///< 0 for the first generated after a reset
-  std::array<RobotPose<float>, model::kFutureFrames> frames{};         ///< joint angles clamped to the URDF limits, lifted onto the floor
+  /// Joint angles clamped to the URDF limits, lifted onto the floor, planted feet pinned.
+  std::array<RobotPose<float>, model::kFutureFrames> frames{};
   std::array<FeatureFrame<float>, model::kFutureFrames> features{};    ///< as decoded, before clamping
   std::uint32_t clamped_joints = 0;   ///< how many joint values were outside their limits and clamped
   float ground_lift = 0.0f;           ///< the largest lift of a frame onto the floor (m; 0 with the correction off)
   float boundary_offset = 0.0f;       ///< the largest joint offset the boundary blend added to frame 0 (rad)
+  float foot_pinning = 0.0f;          ///< the largest horizontal shift of a frame by the stance-foot pinning (m; 0 with it off)
   float valence = 0.0f, arousal = 0.0f;  ///< the commanded values it was generated with (after clamping)
   /// Live commands (set_valence, set_arousal, set_guidance) since the previous next(): how many were
   /// out of range and clamped, and how many were non-finite and refused (the previous value kept).
@@ -115,6 +119,9 @@ template <class Preset> class Generator {
     /// Frames at the start of each primitive blended into the previous motion's velocity (0: off;
     /// more than 8 is taken as 8).
     std::size_t boundary_blend_frames = 8;
+    /// Shift each emitted pose horizontally so that a foot planted on the floor does not slide
+    /// (kinematics/stance_foot.hpp), after the ground correction.
+    bool foot_pinning = true;
     /// Refuse prompts with words outside the model's vocabulary (check_prompt()): encode_prompt()
     /// and set_prompt() throw pamor::Error naming them. Off: they are encoded all the same (through
     /// the shared row), and the caller may warn with check_prompt().
@@ -204,6 +211,12 @@ template <class Preset> class Generator {
   /// Turns the lift of emitted poses onto the floor on or off (from the next primitive).
   void set_ground_correction(bool on) noexcept { ground_correction_ = on; }
 
+  /// Stance-foot pinning of the emitted poses on or off (from the next frame; off forgets the contact).
+  void set_foot_pinning(bool on) noexcept {
+    if (!on) pinning_.reset();
+    foot_pinning_ = on;
+  }
+
   /// Frames blended at the start of each primitive (0: off), clamped to [0, 8].
   void set_boundary_blend_frames(std::size_t n) noexcept { blend_frames_ = std::min<std::size_t>(n, model::kFutureFrames); }
 
@@ -226,6 +239,7 @@ template <class Preset> class Generator {
     // Standing still: the first primitive blends out of rest at the start pose.
     emitted_[0] = emitted_[1] = pose;
     have_emitted_ = true;
+    pinning_.reset();
     hold_ = pose;
     have_start_ = true;
     return true;
@@ -243,6 +257,7 @@ template <class Preset> class Generator {
     heading_ = heading;
     next_index_ = 0;
     have_emitted_ = false;  // no emitted poses to blend from: the first primitive is as decoded
+    pinning_.reset();
     // The pose of the second frame: its deltas are already in `heading`.
     FeatureFrame<float> still = h2;
     still[feature::kYawDelta] = still[feature::kRootDelta] = still[feature::kRootDelta + 1] = 0.0f;
@@ -267,6 +282,7 @@ template <class Preset> class Generator {
   // Control thread (they read what the setters write):
   const diffusion::Guidance& guidance() const noexcept { return guidance_; }
   bool ground_correction() const noexcept { return ground_correction_; }
+  bool foot_pinning() const noexcept { return foot_pinning_; }
   std::size_t boundary_blend_frames() const noexcept { return blend_frames_; }
   float valence() const noexcept { return valence_; }
   float arousal() const noexcept { return arousal_; }
@@ -292,6 +308,7 @@ template <class Preset> class Generator {
     out.clamped_joints = 0;
     out.ground_lift = 0.0f;
     out.boundary_offset = 0.0f;
+    out.foot_pinning = 0.0f;
     if (!ready()) {
       out.status = have_start_ ? PrimitiveStatus::no_prompt : PrimitiveStatus::no_start_pose;
       out.index = next_index_;
@@ -333,6 +350,7 @@ template <class Preset> class Generator {
       // The blend's reference is the motion before the lift, so the two stay independent.
       if (r + 2 >= model::kFutureFrames) emitted_[r + 2 - model::kFutureFrames] = out.frames[r];
       if (ground_correction_) out.ground_lift = std::max(out.ground_lift, lift_onto_ground(out.frames[r], fk_));
+      if (foot_pinning_) out.foot_pinning = std::max(out.foot_pinning, pinning_.apply(out.frames[r], fk_));
     }
     have_emitted_ = true;
     return out;
@@ -363,6 +381,7 @@ template <class Preset> class Generator {
     }
     schedule_ = folder_.schedule();
     ground_correction_ = options.ground_correction;
+    foot_pinning_ = options.foot_pinning;
     set_boundary_blend_frames(options.boundary_blend_frames);
     strict_prompts_ = options.strict_prompts;
     composer_ = diffusion::Composer<Motion>(text_prior_.get(), valence_prior_.get(), arousal_prior_.get());
@@ -423,6 +442,8 @@ template <class Preset> class Generator {
   HeadingState<float> heading_;
   std::uint64_t next_index_ = 0;
   bool ground_correction_ = true;
+  bool foot_pinning_ = true;
+  StanceFootPinning<float> pinning_;
   std::size_t blend_frames_ = 8;
   std::array<RobotPose<float>, 2> emitted_{};  // the last two poses emitted (before the lift): the blend's reference
   bool have_emitted_ = false;

@@ -11,3 +11,5 @@ if(_why)
 else()
   target_compile_definitions(test_ground_contact PRIVATE PAMOR_PYTHON="${PAMOR_PYTHON}")
 endif()
+
+pamor_add_test(test_stance_foot test_stance_foot.cpp)

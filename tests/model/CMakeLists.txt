@@ -69,7 +69,8 @@ gtest_discover_tests(test_model_parity DISCOVERY_TIMEOUT 60
 
 add_executable(test_generator test_generator.cpp)
 target_link_libraries(test_generator PRIVATE pamor::core GTest::gtest_main)
-target_compile_definitions(test_generator PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}")
+target_compile_definitions(test_generator PRIVATE PAMOR_GOLDEN_DIR="${golden_dir}" PAMOR_ASSETS_DIR="${PAMOR_ASSETS_DIR}"
+  PAMOR_SHIPPED_MODEL="${shipped_small}")
 pamor_target_warnings(test_generator)
 pamor_target_simd(test_generator)
 gtest_discover_tests(test_generator DISCOVERY_TIMEOUT 60 PROPERTIES FIXTURES_REQUIRED model_golden)

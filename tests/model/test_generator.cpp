@@ -128,7 +128,9 @@ TEST(Generator, GroundCorrectionLiftsOnlyTheEmittedPoses) {
   typename Generator<model::TinyPreset>::Options o;
   o.tokenizer_merges = kMerges;
   o.ground_correction = false;
+  o.foot_pinning = false;  // it shifts x, y by what the lifted soles touch: checked on its own below
   auto off = Generator<model::TinyPreset>::load(model_dir("tiny"), o);
+  on->set_foot_pinning(false);
   ASSERT_TRUE(on->ground_correction());
   ASSERT_FALSE(off->ground_correction());
   for (auto* g : {on.get(), off.get()}) {
@@ -169,6 +171,76 @@ TEST(Generator, GroundCorrectionLiftsOnlyTheEmittedPoses) {
               double(most));
 }
 
+// Stance-foot pinning shifts only x, y of the emitted roots (joints, orientation, height and the
+// model's features as without it), and the planted feet slide less: the slide measured here the way
+// training/pamor_train/evaluate.py measures it (sole centre speed while both frames' soles are
+// below 3 cm), on the shipped trained model (a random one does not walk).
+TEST(Generator, FootPinningShiftsOnlyTheRootAndStopsPlantedFeet) {
+  auto on = Generator<model::SmallPreset>::load(PAMOR_SHIPPED_MODEL);
+  typename Generator<model::SmallPreset>::Options o;
+  o.foot_pinning = false;
+  auto off = Generator<model::SmallPreset>::load(PAMOR_SHIPPED_MODEL, o);
+  ASSERT_TRUE(on->foot_pinning());
+  ASSERT_FALSE(off->foot_pinning());
+  for (auto* g : {on.get(), off.get()}) {
+    g->set_prompt("walk");
+    g->set_seed(5);
+    g->reset(RobotPose<float>{Vec3<float>(0.0f, 0.0f, 0.793f), Quat<float>::Identity(), {}});
+  }
+  const G1Kinematics<double> fk;
+  auto feet = [&](const RobotPose<float>& p, std::array<Vec3<double>, 2>& centre, std::array<double, 2>& height) {
+    RobotPose<double> d;
+    d.root_pos = p.root_pos.cast<double>();
+    d.root_rot = p.root_rot.cast<double>();
+    for (std::size_t j = 0; j < g1::kNumJoints; ++j) d.q[j] = double(p.q[j]);
+    LinkFrames<double> f;
+    fk.links(d, f);
+    for (std::size_t k = 0; k < 2; ++k) {
+      centre[k] = Vec3<double>::Zero();
+      for (const Vec3<double>& c : sole_points<double>()) centre[k] += f.links[kFootJoints[k]].apply(c) / 4.0;
+      height[k] = sole_height(f.links[kFootJoints[k]]);
+    }
+  };
+  double slide[2] = {0.0, 0.0};
+  std::size_t contacts[2] = {0, 0};
+  std::array<Vec3<double>, 2> prev_c[2];
+  std::array<double, 2> prev_h[2];
+  float largest = 0.0f;
+  for (int k = 0; k < 25; ++k) {
+    const Primitive& a = on->next();
+    const Primitive& b = off->next();
+    EXPECT_EQ(b.foot_pinning, 0.0f);
+    largest = std::max(largest, a.foot_pinning);
+    for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
+      ASSERT_EQ(std::memcmp(a.features[r].data(), b.features[r].data(), sizeof(float) * model::kFeatures), 0) << k << " " << r;
+      EXPECT_EQ(a.frames[r].q, b.frames[r].q);
+      EXPECT_EQ(a.frames[r].root_rot.coeffs(), b.frames[r].root_rot.coeffs());
+      EXPECT_EQ(a.frames[r].root_pos.z(), b.frames[r].root_pos.z());
+      const RobotPose<float>* poses[2] = {&a.frames[r], &b.frames[r]};
+      for (int m = 0; m < 2; ++m) {
+        std::array<Vec3<double>, 2> c;
+        std::array<double, 2> h;
+        feet(*poses[m], c, h);
+        if (k > 0 || r > 0)
+          for (std::size_t f = 0; f < 2; ++f)
+            if (h[f] < 0.03 && prev_h[m][f] < 0.03) {
+              slide[m] += (c[f] - prev_c[m][f]).head<2>().norm() * 20.0;
+              ++contacts[m];
+            }
+        prev_c[m] = c, prev_h[m] = h;
+      }
+    }
+  }
+  ASSERT_GT(contacts[0], 50u);
+  ASSERT_GT(contacts[1], 50u);
+  const double mean_on = slide[0] / double(contacts[0]), mean_off = slide[1] / double(contacts[1]);
+  std::printf("foot slide in contact: %.3f m/s pinned, %.3f m/s as decoded; largest shift %.4f m a frame\n", mean_on, mean_off,
+              double(largest));
+  EXPECT_GT(largest, 0.0f);
+  EXPECT_LE(largest, StanceFootPinning<float>::kMaxShift + 1e-6f);
+  EXPECT_LT(mean_on, 0.85 * mean_off);  // measured 0.509 vs 0.669 m/s: a root shift cannot undo feet drifting apart
+}
+
 // The boundary blend changes only the first frames of each primitive, continues the motion across
 // the boundary (frame 0 = the previous two frames extrapolated, where no limit clamps it), and lowers
 // the jerk that spans boundaries; the model's features are the same with it on or off.
@@ -178,8 +250,10 @@ TEST(Generator, BoundaryBlendSmoothsOnlyTheStartOfEachPrimitive) {
   o.tokenizer_merges = kMerges;
   o.boundary_blend_frames = 0;
   o.ground_correction = false;
+  o.foot_pinning = false;
   auto off = Generator<model::TinyPreset>::load(model_dir("tiny"), o);
   on->set_ground_correction(false);
+  on->set_foot_pinning(false);
   ASSERT_EQ(on->boundary_blend_frames(), 8u);  // the default: the whole primitive
   on->set_boundary_blend_frames(4);             // so that frames 4..7 can be checked untouched
   ASSERT_EQ(off->boundary_blend_frames(), 0u);

@@ -136,9 +136,9 @@ inline std::vector<CommandSpec> make_table() {
       {"generate",
        "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] "
        "[--script E.json] [--guidance T,V,A] [--guidance-steps K] [--guidance-rescale PHI] [--threads N] [--tokenizer FILE] "
-       "[--no-ground-correction] [--boundary-blend N] [--strict-prompt] | "
+       "[--no-ground-correction] [--no-foot-pinning] [--boundary-blend N] [--strict-prompt] | "
        "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N] [--tokenizer FILE] "
-       "[--no-ground-correction] [--boundary-blend N] [--strict-prompt]",
+       "[--no-ground-correction] [--no-foot-pinning] [--boundary-blend N] [--strict-prompt]",
        "roll a model out: whole-body G1 motion for an action and an affect, with edits while it moves",
        {{"--model", "DIR", "a model folder (weights/pamor-small); every file is checked against its manifest"},
         {"--prompt", "TEXT", "the action in words, e.g. \"wave right hand\""},
@@ -163,6 +163,8 @@ inline std::vector<CommandSpec> make_table() {
         {"--tokenizer", "FILE", "CLIP merges (default: the model folder's clip_bpe_merges.txt)"},
         {"--no-ground-correction", "", "write the poses as decoded: by default each frame whose lowest sole point is\n"
                                        "below z = 0 is raised until it is not (the model's own history is unchanged)"},
+        {"--no-foot-pinning", "", "let planted feet slide as decoded: by default each frame is shifted horizontally\n"
+                                  "by the opposite of the drift of the feet on the floor since the frame before"},
         {"--boundary-blend", "N", "blend the first N frames of each primitive into the velocity of the frames\n"
                                   "before it (position and velocity, a Hermite fade), so that boundaries carry no jerk spike\n(0.." +
                                       std::to_string(gd::kMaxBoundaryBlend) + ", default " + std::to_string(gd::kBoundaryBlend) +
@@ -176,7 +178,7 @@ inline std::vector<CommandSpec> make_table() {
                                   "Each job starts from the standing pose with its seed:\n"
                                   "the same motion and measures as the single run with those arguments"},
         {"--results", "OUT.jsonl", "one line per job, in order: {\"job\", \"prompt\", \"valence\", \"arousal\", \"seed\",\n"
-                                   "\"guidance\", \"guidance_steps\", \"guidance_rescale\", \"clamped\", \"ground_lift\",\n"
+                                   "\"guidance\", \"guidance_steps\", \"guidance_rescale\", \"clamped\", \"ground_lift\", \"foot_pinning\",\n"
                                    "\"ms\": [min, median, max], \"primitives\": [{\"v\", \"a\"}]}\n"
                                    "(measured as printed by a single run, unrounded); written once all jobs ran"}},
        "  A single run prints, per primitive, the commanded valence/arousal and those the labeller measures on\n"

@@ -150,6 +150,7 @@ struct Rollout {
   std::vector<double> ms;           ///< per primitive, next() alone
   std::size_t clamped = 0;
   double ground_lift = 0.0;         ///< the largest lift of a frame onto the floor (m)
+  double foot_pinning = 0.0;        ///< the largest horizontal shift of a frame by the stance-foot pinning (m)
   std::size_t edits_applied = 0;
 };
 
@@ -206,6 +207,7 @@ Rollout rollout(Generator<Preset>& gen, const RolloutSpec& spec, const G1Kinemat
     r.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_begin).count());
     r.clamped += p.clamped_joints;
     r.ground_lift = std::max(r.ground_lift, double(p.ground_lift));
+    r.foot_pinning = std::max(r.foot_pinning, double(p.foot_pinning));
     window.resize(affect::kHistoryFrames);
     for (const auto& f : p.frames) window.push_back(to_double(f));
     const std::vector<affect::Cues> cues = affect::compute_cues(window, kFeatureFps, fk, "generated primitive");
@@ -242,7 +244,8 @@ inline std::string result_line(std::size_t i, const GenerateJob& job, const diff
                   ",\"arousal\":" + json::number(job.arousal) + ",\"seed\":" + std::to_string(job.seed) + ",\"guidance\":[" +
                   float_text(g.text) + "," + float_text(g.valence) + "," + float_text(g.arousal) + "],\"guidance_steps\":" +
                   std::to_string(g.affect_steps) + ",\"guidance_rescale\":" + float_text(g.rescale) + ",\"clamped\":" +
-                  std::to_string(r.clamped) + ",\"ground_lift\":" + json::number(double(r.ground_lift)) + ",\"ms\":[" + rounded(ms[0]) + "," + rounded(ms[1]) + "," + rounded(ms[2]) +
+                  std::to_string(r.clamped) + ",\"ground_lift\":" + json::number(double(r.ground_lift)) +
+                  ",\"foot_pinning\":" + json::number(r.foot_pinning) + ",\"ms\":[" + rounded(ms[0]) + "," + rounded(ms[1]) + "," + rounded(ms[2]) +
                   "],\"primitives\":[";
   for (std::size_t k = 0; k < r.primitives.size(); ++k)
     s += (k ? ",{\"v\":" : "{\"v\":") + json::number(r.primitives[k].v) + ",\"a\":" + json::number(r.primitives[k].a) + "}";
@@ -256,6 +259,7 @@ template <class Preset> typename Generator<Preset>::Options generator_options(co
   opt.threads = args.get_size("--threads", gd::kThreads, 1, kMaxThreads);
   if (args.has("--tokenizer")) opt.tokenizer_merges = args.str("--tokenizer");
   opt.ground_correction = !args.flag("--no-ground-correction");
+  opt.foot_pinning = !args.flag("--no-foot-pinning");
   opt.boundary_blend_frames = args.get_size("--boundary-blend", gd::kBoundaryBlend, 0, gd::kMaxBoundaryBlend);
   opt.strict_prompts = args.flag("--strict-prompt");
   return opt;
@@ -353,9 +357,11 @@ template <class Preset> int run_generate(const Args& args) {
   const std::array<double, 3> ms = min_median_max(r.ms);
   char lift[64] = "ground correction off";
   if (opt.ground_correction) std::snprintf(lift, sizeof lift, "frames lifted onto the floor by up to %.4f m", r.ground_lift);
-  std::printf("%zu primitives (%.1f s of motion), %zu joint values clamped to their limits, %s; ms per primitive "
+  char pin[64] = "foot pinning off";
+  if (opt.foot_pinning) std::snprintf(pin, sizeof pin, "planted feet pinned by up to %.4f m a frame", r.foot_pinning);
+  std::printf("%zu primitives (%.1f s of motion), %zu joint values clamped to their limits, %s, %s; ms per primitive "
               "min %.1f / median %.1f / max %.1f (%zu thread%s)\n",
-              spec.primitives, double(spec.primitives) * kPrimitiveSeconds, r.clamped, lift, ms[0], ms[1], ms[2], opt.threads,
+              spec.primitives, double(spec.primitives) * kPrimitiveSeconds, r.clamped, lift, pin, ms[0], ms[1], ms[2], opt.threads,
               opt.threads == 1 ? "" : "s");
   write_motion_csv(out, fps_out == kFeatureFps ? r.motion : resample(r.motion, fps_out));
   return 0;
