@@ -1,13 +1,15 @@
 """python3 -m pamor_train.train --config configs/small.json --corpus CORPUS --out RUN [--export DIR]
-                               [--from-model DIR [--init-priors]]
+                               [--from-model DIR [--init-priors | --keep-priors]]
 
 Runs the stages in order, each resumable from its checkpoint in RUN (re-run the same command after
-an interruption): the MVAE, then the text encoder, then the text, valence and arousal priors; then
-exports the model folder (docs/weights-format.md) to --export (default RUN/model).
+an interruption): the MVAE, then (if the config has a "decoder" section) the decoder's smoothing,
+then the text encoder, then the text, valence and arousal priors; then exports the model folder
+(docs/weights-format.md) to --export (default RUN/model).
 
 --from-model DIR takes the MVAE and the text encoder of an existing model folder (frozen, as they
 would be after their own stages) and trains only the priors; --init-priors also starts each prior
-from that folder's (continued training, e.g. on a re-built corpus).
+from that folder's (continued training, e.g. on a re-built corpus); --keep-priors takes the priors
+as they are (with a "decoder" section: only the decoder is trained, in the same latent space).
 
 Distributed: `torchrun --nproc_per_node N -m pamor_train.train ...` runs the same command in N
 processes (gloo on CPU, NCCL with one GPU per process); each takes 1/N of every batch, rank 0 writes
@@ -26,9 +28,9 @@ from ..export import export_model, load_model
 from ..mvae import MotionVAE
 from ..text_encoder import compact_vocabulary
 from . import common, data as data_mod
-from . import mvae_stage, prior_stage, text_stage
+from . import decoder_stage, mvae_stage, prior_stage, text_stage
 
-STAGES = ("mvae", "text", "prior_text", "prior_valence", "prior_arousal", "export")
+STAGES = ("mvae", "decoder", "text", "prior_text", "prior_valence", "prior_arousal", "export")
 
 
 def set_affect_stats(mvae: MotionVAE, va_stats: dict) -> None:
@@ -50,15 +52,20 @@ def main(argv=None) -> int:
     ap.add_argument("--steps-scale", type=float, default=1.0, help="multiply every stage's steps (smoke runs)")
     ap.add_argument("--from-model", help="model folder whose MVAE and text encoder are reused (only the priors train)")
     ap.add_argument("--init-priors", action="store_true", help="with --from-model: start the priors from that folder's")
+    ap.add_argument("--keep-priors", action="store_true", help="with --from-model: take that folder's priors untrained")
     a = ap.parse_args(argv)
-    if a.init_priors and not a.from_model:
-        ap.error("--init-priors needs --from-model")
+    if (a.init_priors or a.keep_priors) and not a.from_model:
+        ap.error("--init-priors and --keep-priors need --from-model")
+    if a.init_priors and a.keep_priors:
+        ap.error("--init-priors and --keep-priors exclude each other")
     distributed = common.init_distributed()
     rank, world = common.dist_info()
     with open(a.config, encoding="utf-8") as f:
         tc = json.load(f)
     cfg = C.training_preset(tc, a.config)
-    for k in ("mvae", "text", "prior"):
+    for k in ("mvae", "decoder", "text", "prior"):
+        if k not in tc:
+            continue
         tc[k]["seed"] = tc["seed"]
         tc[k]["steps"] = max(1, int(round(tc[k]["steps"] * a.steps_scale)))
     os.makedirs(a.out, exist_ok=True)
@@ -78,6 +85,10 @@ def main(argv=None) -> int:
     # The labeller statistics are the corpus's (a re-built corpus brings its own).
     set_affect_stats(mvae, corpus.va_stats)
     timings["mvae"] = time.time() - t
+    if "decoder" in tc:
+        t = time.time()
+        mvae = decoder_stage.train(mvae, tc["decoder"], corpus, a.out, a.threads)
+        timings["decoder"] = time.time() - t
     windows = data_mod.load_windows(corpus, "train")
     held = data_mod.load_windows(corpus, "held_out") if any(s["split"] == "held_out" for s in corpus.sequences) else None
 
@@ -95,6 +106,9 @@ def main(argv=None) -> int:
 
     priors = {}
     for cond in C.PRIOR_CONDITIONS:
+        if a.keep_priors:
+            priors[cond] = base["priors"][cond]
+            continue
         t = time.time()
         pc = dict(tc["prior"])
         if cond in pc.get("steps_by_condition", {}):
@@ -111,14 +125,18 @@ def main(argv=None) -> int:
     bundle = {"config": cfg, "mvae": mvae.cpu(), "text_encoder": enc.cpu(), "priors": {k: v.cpu() for k, v in priors.items()}}
     sources = [v for v in corpus.manifest.get("sources", {}).values() if v.get("found", True)]
     steps_done = {c: _steps_done(a.out, c) for c in priors}
+    if a.keep_priors:  # the priors' own training, as the folder they came from records it
+        with open(os.path.join(a.from_model, "manifest.json"), encoding="utf-8") as f:
+            steps_done = json.load(f).get("training", {}).get("prior_steps_done", steps_done)
     extra = {"licence": corpus.manifest.get("licence", "see the corpus"),
              "attribution": "; ".join(dict.fromkeys(v["attribution"] for v in sources if "attribution" in v)),
              "training": {"config": os.path.basename(a.config), "seed": tc["seed"],
-                          "steps": {k: tc[k]["steps"] for k in ("mvae", "text", "prior")},
+                          "steps": {k: tc[k]["steps"] for k in ("mvae", "decoder", "text", "prior") if k in tc},
                           "prior_steps_done": steps_done,
                           "processes": world,
                           "from_model": os.path.basename(os.path.normpath(a.from_model)) if a.from_model else None,
                           "init_priors": a.init_priors,
+                          "keep_priors": a.keep_priors,
                           "corpus_built": corpus.manifest.get("built")},
              "actions": [{"name": x["name"], "prompts": x["prompts"]} for x in corpus.manifest["actions"]]}
     if "guidance" in tc:
