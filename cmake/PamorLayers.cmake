@@ -14,6 +14,7 @@ set(PAMOR_LAYERS
   "model"                # L6: model folder, networks, guidance and schedule values
   "diffusion"            # L7: sampler, composer
   "."                    # L8: the generator and its self-test
+  "runtime"              # L9: the player, its command queue and the transport interface
 )
 
 # Folders under include/pamor/ that belong to plugins (plugins/<name>/include/pamor/<name>/).

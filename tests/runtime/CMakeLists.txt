@@ -1,0 +1,4 @@
+# The runtime player on the shipped trained model (weights/pamor-small).
+pamor_add_test(test_player test_player.cpp)
+target_compile_definitions(test_player PRIVATE PAMOR_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/weights/pamor-small")
+pamor_target_simd(test_player)
