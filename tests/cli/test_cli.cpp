@@ -221,6 +221,7 @@ TEST(CliHelp, EveryAcceptedOptionIsInItsCommandsHelp) {
       // Accepted: the parser takes it (and its value) and stops at the unknown option after it.
       const Result r = pamor_cli(c.name + " " + o.name + (o.is_flag() ? "" : " 1") + " " + bogus);
       if (r.output.find("this build has no MuJoCo") != std::string::npos) continue;  // check/render without the plugin
+      if (r.output.find("this build has no LCM plugin") != std::string::npos) continue;  // send/log2csv/serve without it
       EXPECT_EQ(r.status, 2) << c.name << " " << o.name << "\n" << r.output;
       EXPECT_NE(r.output.find("unknown option " + bogus), std::string::npos) << c.name << " " << o.name << "\n" << r.output;
     }
