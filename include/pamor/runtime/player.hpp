@@ -305,7 +305,7 @@ template <class Preset> class Player {
         PrimitiveTelemetry t = pending_[i].telemetry;
         t.first_sequence = frame_.sequence;
         t.deadline_misses = misses_;
-        telemetry_.push(t);  // a consumer that never pops loses the oldest-first overflow, not the stream
+        telemetry_.push(t);  // full (a consumer that never pops): the newest record is lost, never a frame
       } else {
         pending_[keep++] = pending_[i];
       }
@@ -376,12 +376,12 @@ template <class Preset> class Player {
           rejected_.fetch_add(1, std::memory_order_relaxed);
           continue;
         }
-        bool ok = true;
         if (c.fields & kSetPrompt) {
           try {
             gen_->set_prompt(std::string(c.prompt.data()));
           } catch (const std::exception&) {  // strict prompts: words outside the vocabulary
-            ok = false;
+            rejected_.fetch_add(1, std::memory_order_relaxed);
+            continue;  // refused whole: none of its other fields or its action is applied
           }
         }
         if (c.fields & kSetValence) gen_->set_valence(c.valence);
@@ -398,10 +398,6 @@ template <class Preset> class Player {
         a.reset |= c.action == CommandAction::reset;
         a.stop |= c.action == CommandAction::stop;
         if (c.action == CommandAction::resume) a.hold = false;
-        if (!ok) {
-          rejected_.fetch_add(1, std::memory_order_relaxed);
-          continue;
-        }
         ++commands_;
         last_utime_ = c.utime;
         applied_.fetch_add(1, std::memory_order_relaxed);
