@@ -4,7 +4,8 @@
 # half-way; serve is ended with SIGTERM, the logger with SIGINT; `pamor log2csv` reads the log
 # back. Checks: the frame rate from utime within 1 % of 50 Hz, no gap in the sequence, the
 # command's effect (the frames' command counter goes up and the commanded valence changes from
-# some frame on, for good), and serve's exit status 0 on SIGTERM.
+# some frame on, for good), and serve's exit status 0 on SIGTERM. Then a second run at 20 Hz whose
+# frames must equal `pamor generate`'s for the same seed and conditions.
 #
 # All of it runs inside a private network namespace (unshare -n) with only lo, set up for
 # multicast, so not a packet reaches a real network, not even the IGMP join; where a namespace
@@ -83,4 +84,25 @@ awk -F, 'NR == 1 { next }
     if (!changed) { print "the commanded valence never became 0.8"; bad = 1 }
     if (c <= c0) { print "the command counter did not go up"; bad = 1 }
     exit bad }' "$WORK/stream.csv" || fail "the recorded stream"
+
+# What is streamed is what `pamor generate` writes: at 20 Hz the player's frames are the
+# generator's poses (after the first primitive, which fades in from the standing pose), so the
+# logged stream, read back at its own rate, equals a generate run with the same seed and conditions.
+LOG2=$WORK/rate20.lcmlog
+"$LOGGER" -f --lcm-url="$URL" "$LOG2" >"$WORK/logger2.out" 2>&1 &
+logger_pid=$!
+sleep 0.5
+"$PAMOR" serve --model "$MODEL" --transport lcm --lcm-url "$URL" --rate 20 --seed 7 --prompt "walk forward" --valence -0.5 --arousal 0.3 \
+  --duration 4 >"$WORK/serve20.out" 2>&1 || fail "serve --rate 20 --duration 4: $(tail -3 "$WORK/serve20.out")"
+sleep 0.3
+kill -INT $logger_pid
+wait $logger_pid
+"$PAMOR" log2csv "$LOG2" --fps 20 --out "$WORK/served20.csv" >"$WORK/log2csv20.out" 2>&1 || fail "log2csv: $(cat "$WORK/log2csv20.out")"
+"$PAMOR" generate --model "$MODEL" --prompt "walk forward" --valence -0.5 --arousal 0.3 --seed 7 --seconds 3.2 \
+  --out "$WORK/generated.csv" >"$WORK/generate.out" 2>&1 || fail "generate: $(cat "$WORK/generate.out")"
+paste -d, "$WORK/served20.csv" "$WORK/generated.csv" | awk -F, '
+  NR > 8 && NF == 72 { for (i = 1; i <= 36; i++) { d = $i - $(i + 36); if (d < 0) d = -d; if (d > worst) worst = d }; n++ }
+  END { printf "served vs generated at 20 Hz: %d frames compared, largest difference %.2g\n", n, worst
+        if (n < 50) { print "fewer than 50 frames to compare"; exit 1 }
+        if (worst > 1e-4) { print "the stream is not the generated motion"; exit 1 } }' || fail "served vs generated"
 echo "lcm_end_to_end: passed"
