@@ -119,8 +119,8 @@ template <class Preset> class Generator {
     /// Frames at the start of each primitive blended into the previous motion's velocity (0: off;
     /// more than 8 is taken as 8).
     std::size_t boundary_blend_frames = 8;
-    /// Shift each emitted pose horizontally so that a foot planted on the floor does not slide
-    /// (kinematics/stance_foot.hpp), after the ground correction.
+    /// Move each emitted pose in the floor plane (shift and turn) so that a foot planted on the floor
+    /// does not slide (kinematics/stance_foot.hpp), after the ground correction.
     bool foot_pinning = true;
     /// Refuse prompts with words outside the model's vocabulary (check_prompt()): encode_prompt()
     /// and set_prompt() throw pamor::Error naming them. Off: they are encoded all the same (through

@@ -1,7 +1,7 @@
 // Stance-foot pinning on hand-made pose sequences: the planted feet's sole centres (computed here
 // from the link frames) stay put while the root drifts, a foot in the air is not pinned, a foot
-// half-way between the contact heights is pinned by the hand-worked fraction, and nothing but the
-// root's x, y changes.
+// half-way between the contact heights is pinned by the hand-worked fraction, a body turning on
+// planted feet is turned back, and nothing but the root's x, y and yaw changes.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -68,6 +68,24 @@ TEST(StanceFoot, OnlyThePlantedFootIsPinned) {
     EXPECT_NEAR(pin.apply(p, kFk), 0.02, 1e-12);  // the left foot's drift, all of it (weight 1, the right's 0)
     EXPECT_NEAR((sole_centre(p, 0) - left0).norm(), 0.0, 1e-12);
   }
+}
+
+TEST(StanceFoot, AFootTwistingOnTheFloorIsTurnedBack) {
+  // The decoded body turns 0.02 rad a frame about the pelvis with both feet planted: the fit turns it
+  // back about the feet, so every sole point stays put and the emitted yaw stays 0.
+  pamor::StanceFootPinning<double> pin;
+  Pose first = standing(0.0, 0.0);
+  pin.apply(first, kFk);
+  const Vec3<double> left0 = sole_centre(first, 0), right0 = sole_centre(first, 1);
+  for (int k = 1; k <= 5; ++k) {
+    Pose p = standing(0.0, 0.0);
+    p.root_rot = pamor::Quat<double>(Eigen::AngleAxisd(0.02 * k, Vec3<double>::UnitZ()));
+    pin.apply(p, kFk);
+    EXPECT_NEAR((sole_centre(p, 0) - left0).norm(), 0.0, 1e-9) << k;
+    EXPECT_NEAR((sole_centre(p, 1) - right0).norm(), 0.0, 1e-9) << k;
+    EXPECT_NEAR(p.root_rot.angularDistance(pamor::Quat<double>::Identity()), 0.0, 1e-9) << k;
+  }
+  EXPECT_NEAR(pin.offset_yaw(), -0.1, 1e-9);
 }
 
 TEST(StanceFoot, FeetInTheAirAreNotCorrected) {

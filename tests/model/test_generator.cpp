@@ -171,7 +171,7 @@ TEST(Generator, GroundCorrectionLiftsOnlyTheEmittedPoses) {
               double(most));
 }
 
-// Stance-foot pinning shifts only x, y of the emitted roots (joints, orientation, height and the
+// Stance-foot pinning moves only x, y and the yaw of the emitted roots (joints, tilt, height and the
 // model's features as without it), and the planted feet slide less: the slide measured here the way
 // training/pamor_train/evaluate.py measures it (sole centre speed while both frames' soles are
 // below 3 cm), on the shipped trained model (a random one does not walk).
@@ -214,7 +214,11 @@ TEST(Generator, FootPinningShiftsOnlyTheRootAndStopsPlantedFeet) {
     for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
       ASSERT_EQ(std::memcmp(a.features[r].data(), b.features[r].data(), sizeof(float) * model::kFeatures), 0) << k << " " << r;
       EXPECT_EQ(a.frames[r].q, b.frames[r].q);
-      EXPECT_EQ(a.frames[r].root_rot.coeffs(), b.frames[r].root_rot.coeffs());
+      // The orientation differs by a turn about the vertical only: the same pitch and roll.
+      const YawPitchRoll<float> ea = yaw_pitch_roll<float>(a.frames[r].root_rot.toRotationMatrix());
+      const YawPitchRoll<float> eb = yaw_pitch_roll<float>(b.frames[r].root_rot.toRotationMatrix());
+      EXPECT_NEAR(ea.pitch, eb.pitch, 1e-5f) << k << " " << r;
+      EXPECT_NEAR(ea.roll, eb.roll, 1e-5f) << k << " " << r;
       EXPECT_EQ(a.frames[r].root_pos.z(), b.frames[r].root_pos.z());
       const RobotPose<float>* poses[2] = {&a.frames[r], &b.frames[r]};
       for (int m = 0; m < 2; ++m) {
@@ -238,7 +242,7 @@ TEST(Generator, FootPinningShiftsOnlyTheRootAndStopsPlantedFeet) {
               double(largest));
   EXPECT_GT(largest, 0.0f);
   EXPECT_LE(largest, StanceFootPinning<float>::kMaxShift + 1e-6f);
-  EXPECT_LT(mean_on, 0.85 * mean_off);  // measured 0.509 vs 0.669 m/s: a root shift cannot undo feet drifting apart
+  EXPECT_LT(mean_on, 0.75 * mean_off);  // measured 0.433 vs 0.669 m/s: moving the whole body cannot undo feet drifting apart
 }
 
 // The boundary blend changes only the first frames of each primitive, continues the motion across

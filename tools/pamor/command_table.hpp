@@ -163,8 +163,8 @@ inline std::vector<CommandSpec> make_table() {
         {"--tokenizer", "FILE", "CLIP merges (default: the model folder's clip_bpe_merges.txt)"},
         {"--no-ground-correction", "", "write the poses as decoded: by default each frame whose lowest sole point is\n"
                                        "below z = 0 is raised until it is not (the model's own history is unchanged)"},
-        {"--no-foot-pinning", "", "let planted feet slide as decoded: by default each frame is shifted horizontally\n"
-                                  "by the opposite of the drift of the feet on the floor since the frame before"},
+        {"--no-foot-pinning", "", "let planted feet slide as decoded: by default each frame is moved in the floor plane\n"
+                                  "(shifted and turned) to undo the drift of the feet on the floor since the frame before"},
         {"--boundary-blend", "N", "blend the first N frames of each primitive into the velocity of the frames\n"
                                   "before it (position and velocity, a Hermite fade), so that boundaries carry no jerk spike\n(0.." +
                                       std::to_string(gd::kMaxBoundaryBlend) + ", default " + std::to_string(gd::kBoundaryBlend) +
