@@ -3,8 +3,8 @@
 # streams the shipped small model at 50 Hz for about 4 s and `pamor send` changes the valence
 # half-way; serve is ended with SIGTERM, the logger with SIGINT; `pamor log2csv` reads the log
 # back. Checks: the frame rate from utime within 1 % of 50 Hz, no gap in the sequence, the
-# command's effect (the frames' command counter goes up and the commanded valence changes from
-# some frame on, for good), and serve's exit status 0 on SIGTERM. Then a second run at 20 Hz whose
+# command's effect (the frames' command counter goes up, the commanded valence changes from some
+# frame on, for good, and the measured valence, from the primitive after, rises by at least 0.3), and serve's exit status 0 on SIGTERM. Then a second run at 20 Hz whose
 # frames must equal `pamor generate`'s for the same seed and conditions.
 #
 # All of it runs inside a private network namespace (unshare -n) with only lo, set up for
@@ -74,6 +74,7 @@ awk -F, 'NR == 1 { next }
   NR > 2 && $1 != prev + 1 { printf "gap after sequence %d\n", prev; bad = 1 }
   { if (NR > 2 && changed && ($5 < 0.79 || $5 > 0.81)) { printf "valence went back at sequence %d\n", $1; bad = 1 }
     if (!changed && $5 > 0.79 && $5 < 0.81) { changed = 1; at = $1 }
+    if (!changed) { mb += $7; nb++ } else if ($1 >= at + 25) { ma += $7; na++ }  # measured, from a primitive after the change
     prev = $1; u = $2; c = $9; n++ }
   END {
     rate = (prev - s0) * 1e6 / (u - u0)
@@ -83,6 +84,8 @@ awk -F, 'NR == 1 { next }
     if (v0 > -0.49 || v0 < -0.51) { print "first frame not at valence -0.5"; bad = 1 }
     if (!changed) { print "the commanded valence never became 0.8"; bad = 1 }
     if (c <= c0) { print "the command counter did not go up"; bad = 1 }
+    if (nb > 0 && na > 0) printf "measured valence %.2f before the command, %.2f after\n", mb / nb, ma / na
+    if (nb == 0 || na < 25 || ma / na < mb / nb + 0.3) { print "the measured valence did not follow the command"; bad = 1 }
     exit bad }' "$WORK/stream.csv" || fail "the recorded stream"
 
 # What is streamed is what `pamor generate` writes: at 20 Hz the player's frames are the
