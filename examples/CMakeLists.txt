@@ -13,14 +13,14 @@ add_test(NAME example_robot_loop COMMAND example_robot_loop ${PROJECT_SOURCE_DIR
 set_tests_properties(example_robot_loop PROPERTIES PASS_REGULAR_EXPRESSION "primitive 9 +arousal \\+0\\.6 .* ok"
   FAIL_REGULAR_EXPRESSION "non-finite")
 
-# A transport of one's own: stdin commands in, printed frames out. The test sends a valence and a
-# stop while it streams, and passes when the stop ended it with the valence in effect.
+# A transport of one's own: stdin commands in, printed frames out. The test scripts a valence and a
+# stop, timed from when the stream starts (so a slow start, as under qemu, changes nothing), and passes when the stop ended it with the valence in effect.
 add_executable(example_custom_transport custom_transport.cpp)
 target_link_libraries(example_custom_transport PRIVATE pamor::core)
 pamor_target_warnings(example_custom_transport)
 pamor_target_simd(example_custom_transport)
 add_test(NAME example_custom_transport
-  COMMAND sh -c "(sleep 1; echo 'valence 0.8'; sleep 1.5; echo stop) | '$<TARGET_FILE:example_custom_transport>' '${PROJECT_SOURCE_DIR}/weights/pamor-small' 10")
+  COMMAND sh -c "printf 'wait 1\\nvalence 0.8\\nwait 3\\nstop\\n' | '$<TARGET_FILE:example_custom_transport>' '${PROJECT_SOURCE_DIR}/weights/pamor-small' 20")
 set_tests_properties(example_custom_transport PROPERTIES
   PASS_REGULAR_EXPRESSION "valence cmd \\+0\\.80 .*finished by stop after [0-9]+ frames: [0-9]+ primitives, [0-9]+ deadline misses, 2 commands applied, 0 rejected"
   TIMEOUT 60)

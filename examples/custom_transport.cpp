@@ -1,13 +1,15 @@
 // A transport of your own in one file: the Player streams 50 Hz frames to a sink you write, and
 // commands come from a source you write (here: lines on stdin such as "valence 0.5", "arousal -0.3",
-// "prompt bow", "hold", "resume", "reset", "stop"). Replace the bodies with your ROS 2 publisher,
+// "prompt bow", "hold", "resume", "reset", "stop", and "wait 1.5" to pause a script of them). Replace the bodies with your ROS 2 publisher,
 // shared memory or fieldbus; keep the rules: sinks run on the control thread and must not block,
 // allocate or throw; a source sends from one thread of its own.
 //   example_custom_transport <model dir> [seconds]     (at most `seconds`, default 10; "stop" ends sooner)
 #include <poll.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -60,7 +62,10 @@ static void read_commands(rt::CommandPort port, const std::atomic<bool>& done) {
     else if (!std::strcmp(line, "resume")) c.action = rt::CommandAction::resume;
     else if (!std::strcmp(line, "reset")) c.action = rt::CommandAction::reset;
     else if (!std::strcmp(line, "stop")) c.action = rt::CommandAction::stop;
-    else {
+    else if (!std::strcmp(line, "wait") && value) {  // "wait 1.5": a pause between scripted commands
+      std::this_thread::sleep_for(std::chrono::duration<double>(std::min(std::max(std::atof(value), 0.0), 60.0)));
+      continue;
+    } else {
       std::fprintf(stderr, "unknown command '%s'\n", line);
       continue;
     }
