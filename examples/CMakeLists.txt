@@ -19,8 +19,16 @@ add_executable(example_custom_transport custom_transport.cpp)
 target_link_libraries(example_custom_transport PRIVATE pamor::core)
 pamor_target_warnings(example_custom_transport)
 pamor_target_simd(example_custom_transport)
+# Through sh for the pipe, so the cross build's emulator (qemu) is named here; add_test adds it
+# only to a COMMAND that is a target.
+list(JOIN CMAKE_CROSSCOMPILING_EMULATOR " " _emulator)
 add_test(NAME example_custom_transport
-  COMMAND sh -c "printf 'wait 1\\nvalence 0.8\\nwait 3\\nstop\\n' | '$<TARGET_FILE:example_custom_transport>' '${PROJECT_SOURCE_DIR}/weights/pamor-small' 20")
-set_tests_properties(example_custom_transport PROPERTIES
-  PASS_REGULAR_EXPRESSION "valence cmd \\+0\\.80 .*finished by stop after [0-9]+ frames: [0-9]+ primitives, [0-9]+ deadline misses, 2 commands applied, 0 rejected"
-  TIMEOUT 60)
+  COMMAND sh -c "printf 'wait 1\\nvalence 0.8\\nwait 3\\nstop\\n' | ${_emulator} '$<TARGET_FILE:example_custom_transport>' '${PROJECT_SOURCE_DIR}/weights/pamor-small' 20")
+if(CMAKE_CROSSCOMPILING)
+  # Under emulation a primitive takes seconds (8 s under qemu on x86-64), so the stream holds most of
+  # the time: checked is that it runs, takes both commands and stops, not that the valence is played.
+  set(_expect "finished by stop after [0-9]+ frames: [0-9]+ primitives, [0-9]+ deadline misses, 2 commands applied, 0 rejected")
+else()
+  set(_expect "valence cmd \\+0\\.80 .*finished by stop after [0-9]+ frames: [0-9]+ primitives, [0-9]+ deadline misses, 2 commands applied, 0 rejected")
+endif()
+set_tests_properties(example_custom_transport PROPERTIES PASS_REGULAR_EXPRESSION "${_expect}" TIMEOUT 90)
