@@ -350,7 +350,7 @@ template <class Preset> class Player {
           std::this_thread::sleep_for(std::chrono::milliseconds(1));
           continue;
         }
-        // At rest where the hold ramp brought the last motion, as the control thread computed it.
+        // At rest about where the hold ramp brought the last motion; the control thread fades out the rest.
         MovingPose rest = resting_pose();
         gen_->reset(rest.pose);
         last_pose_[0] = last_pose_[1] = rest.pose;
@@ -415,8 +415,8 @@ template <class Preset> class Player {
   }
 
   MovingPose resting_pose() const noexcept {
-    // The control thread holds at the knot before the last of the motion (the curve into the last
-    // one needs a knot after it), moving with that knot's Catmull-Rom velocity.
+    // The stream runs out just before the knot before the last (the curve into the last one needs a
+    // knot after it) and ramps to rest from there: estimated from that knot and its Catmull-Rom velocity.
     MovingPose m;
     m.pose = last_pose_[0];
     const float rate = float(kKnotRate) * 0.5f;
