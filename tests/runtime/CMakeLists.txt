@@ -2,3 +2,5 @@
 pamor_add_test(test_player test_player.cpp)
 target_compile_definitions(test_player PRIVATE PAMOR_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/weights/pamor-small")
 pamor_target_simd(test_player)
+# The safety filter between a stream and a robot's motors, on synthetic frames and robot states.
+pamor_add_test(test_safety_filter test_safety_filter.cpp)
