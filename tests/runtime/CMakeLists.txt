@@ -4,3 +4,7 @@ target_compile_definitions(test_player PRIVATE PAMOR_SHIPPED_MODEL="${PROJECT_SO
 pamor_target_simd(test_player)
 # The safety filter between a stream and a robot's motors, on synthetic frames and robot states.
 pamor_add_test(test_safety_filter test_safety_filter.cpp)
+# The safe control loop with the shipped model's player and an ideal robot double (about 15 s).
+pamor_add_test(test_safe_control_loop test_safe_control_loop.cpp)
+target_compile_definitions(test_safe_control_loop PRIVATE PAMOR_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/weights/pamor-small")
+pamor_target_simd(test_safe_control_loop)

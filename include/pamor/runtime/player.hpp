@@ -179,6 +179,10 @@ template <class Preset> class Player {
   /// Frames that would have had a non-finite value and repeated the previous one instead.
   std::uint64_t non_finite_frames() const noexcept { return non_finite_; }
 
+  /// Fault injection, for testing what a robot bridge does when the generator stalls: while paused
+  /// the generation thread generates nothing, so the stream runs out and starves. Any thread.
+  void pause_generation(bool paused) noexcept { paused_.store(paused, std::memory_order_release); }
+
   /// Stops and joins the generation thread (idempotent; the destructor calls it).
   void shutdown() {
     quit_.store(true, std::memory_order_release);
@@ -320,7 +324,7 @@ template <class Preset> class Player {
     while (!quit_.load(std::memory_order_acquire)) {
       Slot& slot = slots_[written_ % 2];
       const bool wanted = want_.load(std::memory_order_acquire) > written_;
-      if (stopped || slot.ready.load(std::memory_order_acquire) || !wanted) {
+      if (stopped || slot.ready.load(std::memory_order_acquire) || !wanted || paused_.load(std::memory_order_acquire)) {
         std::this_thread::sleep_for(std::chrono::milliseconds(1));
         continue;
       }
@@ -476,7 +480,7 @@ template <class Preset> class Player {
   std::atomic<std::uint64_t> dropped_{0}, applied_{0}, rejected_{0};
   std::array<Slot, 2> slots_;
   std::atomic<std::uint64_t> want_{1};
-  std::atomic<bool> quit_{false};
+  std::atomic<bool> quit_{false}, paused_{false};
   std::thread thread_;
   bool started_ = false;
 
