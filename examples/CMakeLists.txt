@@ -32,3 +32,13 @@ else()
   set(_expect "valence cmd \\+0\\.80 .*finished by stop after [0-9]+ frames: [0-9]+ primitives, [0-9]+ deadline misses, 2 commands applied, 0 rejected")
 endif()
 set_tests_properties(example_custom_transport PROPERTIES PASS_REGULAR_EXPRESSION "${_expect}" TIMEOUT 90)
+
+# A physics-simulated G1 in-process (the mujoco plugin): joint commands in, joint state out.
+if(TARGET pamor_mujoco)
+  add_executable(example_simulate_in_process simulate_in_process.cpp)
+  target_link_libraries(example_simulate_in_process PRIVATE pamor::mujoco)
+  target_compile_definitions(example_simulate_in_process PRIVATE PAMOR_DEFAULT_SCENE="${PAMOR_ASSETS_DIR}/g1/mjcf/scene.xml")
+  pamor_target_warnings(example_simulate_in_process)
+  add_test(NAME example_simulate_in_process COMMAND example_simulate_in_process ${PAMOR_ASSETS_DIR}/g1/mjcf/scene.xml)
+  set_tests_properties(example_simulate_in_process PROPERTIES PASS_REGULAR_EXPRESSION "tracking rms [0-9]+\\.[0-9]+ rad")
+endif()

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages PAMoR needs, skipping any already present. Runs apt-get as root,
-# or through sudo. Usage: scripts/setup-debian.sh [build] [mujoco] [lcm] [python] [all]   (default: all)
+# or through sudo. Usage: scripts/setup-debian.sh [build] [mujoco] [lcm] [dds] [python] [all]   (default: all)
 set -euo pipefail
 
 declare -A GROUP=(
@@ -8,15 +8,17 @@ declare -A GROUP=(
   # libmujoco-dev for the plugin; EGL (or OSMesa), Mesa's software GL and libpng for its offscreen renderer
   [mujoco]="libmujoco-dev libegl-dev libegl-mesa0 libopengl-dev libgl1-mesa-dri libgles-dev libosmesa6-dev libpng-dev"
   [lcm]="liblcm-dev liblcm-bin"
+  # CycloneDDS 0.10.2 (the version unitree_sdk2 uses), C API and idlc, for the G1 bridge; iproute2 for its netns tests
+  [dds]="cyclonedds-dev cyclonedds-tools iproute2"
   [python]="python3-numpy python3-torch python3-regex python3-matplotlib libopenblas0-openmp"
 )
 groups=("$@")
 [ ${#groups[@]} -eq 0 ] && groups=(all)
-[ "${groups[0]}" = all ] && groups=(build mujoco lcm python)
+[ "${groups[0]}" = all ] && groups=(build mujoco lcm dds python)
 
 wanted=()
 for g in "${groups[@]}"; do
-  [ -n "${GROUP[$g]+x}" ] || { echo "setup-debian: unknown group '$g' (build, mujoco, lcm, python, all)" >&2; exit 2; }
+  [ -n "${GROUP[$g]+x}" ] || { echo "setup-debian: unknown group '$g' (build, mujoco, lcm, dds, python, all)" >&2; exit 2; }
   for pkg in ${GROUP[$g]}; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || wanted+=("$pkg")
   done

@@ -16,10 +16,10 @@ endif()
 configure_file(pamor_mujocoDependencies.cmake.in pamor_mujocoDependencies.cmake @ONLY)
 
 pamor_add_plugin(mujoco
-  SOURCES src/kinematic_model.cpp src/plausibility.cpp
+  SOURCES src/kinematic_model.cpp src/plausibility.cpp src/physics_g1.cpp
   DEPENDS mujoco::mujoco
   PACKAGE_DEPENDENCIES ${CMAKE_CURRENT_BINARY_DIR}/pamor_mujocoDependencies.cmake
-  TESTS tests/test_fk_vs_mujoco.cpp tests/test_plausibility.cpp)
+  TESTS tests/test_fk_vs_mujoco.cpp tests/test_plausibility.cpp tests/test_physics_g1.cpp)
 
 if(PAMOR_MUJOCO_RENDER_GL)
   pamor_add_plugin_library(mujoco mujoco_render

@@ -67,6 +67,22 @@ inline constexpr double kRate = 50.0, kMinRate = 20.0, kMaxRate = 1000.0;  ///< 
 inline constexpr double kMaxDuration = 7 * 24 * 3600.0;
 }  // namespace lcm_defaults
 
+namespace g1_defaults {  // pamor g1 (runtime::SafetyFilter, plugins/dds)
+inline constexpr double kArmSdkRate = 50.0, kLowCmdRate = 500.0, kMinRate = 20.0, kMaxRate = 1000.0;
+inline constexpr long long kDomain = 0;  ///< the robot's DDS domain
+inline constexpr double kWaitState = 5.0;
+inline constexpr double kMaxDuration = 7 * 24 * 3600.0;
+inline constexpr double kMaxVelocity = 20.0;        ///< rad/s: the slowest G1 motors (knees, hip roll)
+inline constexpr double kMaxAcceleration = 1000.0;  ///< rad/s^2
+}  // namespace g1_defaults
+
+namespace sim_defaults {  // pamor sim (plugins/mujoco PhysicsG1 on plugins/dds)
+inline constexpr long long kDomain = 1;   ///< as Unitree's own simulator: never the robot's domain 0
+inline const char* const kIface = "lo";  ///< this host only
+inline constexpr double kRecordFps = 50.0;
+inline constexpr double kMaxDuration = 7 * 24 * 3600.0;
+}  // namespace sim_defaults
+
 namespace table_detail {
 
 inline std::string num(double v) { return number_text(v); }
@@ -339,6 +355,61 @@ inline std::vector<CommandSpec> make_table() {
                "  valence/arousal and the deadline misses so far. SIGINT or SIGTERM ends the stream: a final\n"
                "  status is published and it exits 0. Bad command messages are dropped and named on stderr.\n"
                "  See docs/lcm.md.\n"});
+
+  namespace g1d = g1_defaults;
+  namespace sd = sim_defaults;
+  t.push_back({"g1",
+               "pamor g1 --model DIR --prompt P [--mode arm_sdk|lowcmd] [--iface NAME] [--domain N] [--rate HZ] [--valence V] "
+               "[--arousal A] [--seed N] [--threads N] [--lcm-url URL] [--duration S] [--max-velocity V] [--max-acceleration A] [--dry-run] "
+               "[--i-have-a-balance-controller]",
+               "drive a Unitree G1 over DDS through the safety filter (DDS plugin; docs/g1.md)",
+               {{"--model", "DIR", "a model folder (weights/pamor-small)"},
+                {"--prompt", "P", "the first action in words"},
+                {"--mode", "M", "arm_sdk (default: waist and arms on rt/arm_sdk over Unitree's own balance controller)\n"
+                                "or lowcmd (all 29 joints on rt/lowcmd: only with a balance controller of your own, or 'pamor sim')"},
+                {"--iface", "NAME", "the network interface to the robot, e.g. eth0 (default: CycloneDDS's choice)"},
+                {"--domain", "N", "the DDS domain (default " + std::to_string(g1d::kDomain) + ", the robot's; 'pamor sim' uses " +
+                                      std::to_string(sd::kDomain) + ")"},
+                {"--rate", "HZ", "the control rate, in [" + num(g1d::kMinRate) + ", " + num(g1d::kMaxRate) + "] (default " +
+                                     num(g1d::kArmSdkRate) + " arm_sdk, " + num(g1d::kLowCmdRate) + " lowcmd)"},
+                {"--valence", "V", "the first valence in [-1, 1] (default 0)"},
+                {"--arousal", "A", "the first arousal in [-1, 1] (default 0)"},
+                {"--seed", "N", "the noise seed (default " + std::to_string(generate_defaults::kSeed) + ")"},
+                {"--threads", "N", "threads for the networks (default 1)"},
+                {"--lcm-url", "URL", "also take pamor.command_t commands on PAMOR_COMMAND from this LCM provider (LCM plugin)"},
+                {"--duration", "S", "then stop in order (default: until 'stop', SIGINT or SIGTERM)"},
+                {"--wait-state", "S", "how long to wait for the robot's first rt/lowstate (default " + num(g1d::kWaitState) + ")"},
+                {"--max-velocity", "RAD/S", "the per-joint velocity limit, up to " + num(g1d::kMaxVelocity) + " (default 8)"},
+                {"--max-acceleration", "RAD/S2", "the per-joint acceleration limit, up to " + num(g1d::kMaxAcceleration) +
+                                                     " (default 150)"},
+                {"--dry-run", "", "print the first messages it would send (no writer is created) and exit"},
+                {"--i-have-a-balance-controller", "", "allow --mode lowcmd on a peer that is not 'pamor sim'"},
+                {"--fault-stall-after", "S", "testing: stall the generator after S seconds (the watchdog must hold, damp, release)"}},
+               "  Commands on stdin, one per line: valence V, arousal A, prompt P, hold, resume, reset, stop.\n"
+               "  It starts from the pose rt/lowstate reports and ramps to the stream over >= 2 s (arm_sdk: after\n"
+               "  raising the weight 0 -> 1 over 2 s). Every command is limited in position (URDF - 0.05 rad),\n"
+               "  velocity (8 rad/s) and acceleration (150 rad/s^2). No fresh frame for 0.2 s, or rt/lowstate stale\n"
+               "  or corrupt for 0.1 s: hold; 0.5 s later: damp (kp -> 0 over 1 s, kd kept; arm_sdk: weight -> 0\n"
+               "  over 2 s), then exit. SIGINT, SIGTERM, 'stop' and --duration do the same in order. Safety events\n"
+               "  are printed as they happen, a status line each second. See docs/g1.md.\n"});
+
+  t.push_back({"sim",
+               "pamor sim [--iface NAME] [--domain N] [--band] [--headless | --render OUT.png] [--duration S] [--scene XML] "
+               "[--record EXEC.csv] [--record-commanded CMD.csv] [--record-fps F]",
+               "a MuJoCo G1 on the G1's DDS topics, for 'pamor g1' and Unitree SDK programs (MuJoCo and DDS plugins)",
+               {{"--iface", "NAME", std::string("the network interface (default ") + sd::kIface + ")"},
+                {"--domain", "N", "the DDS domain (default " + std::to_string(sd::kDomain) + ", as Unitree's simulator)"},
+                {"--band", "", "an elastic band holds the pelvis, so whole-body commands can be tried without a balance controller"},
+                {"--headless", "", "no picture (the default)"},
+                {"--render", "OUT.png", "at exit, a picture of the last pose"},
+                {"--duration", "S", "simulated seconds, then exit (default: until SIGINT or SIGTERM)"},
+                {"--scene", "XML", "the MuJoCo scene (default: the vendored G1 scene)"},
+                {"--record", "EXEC.csv", "the executed motion as a motion CSV"},
+                {"--record-commanded", "CMD.csv", "the commanded joint angles, on the executed root, as a motion CSV"},
+                {"--record-fps", "F", "the rate of both recordings (default " + num(sd::kRecordFps) + ")"}},
+               "  rt/lowcmd (CRC checked) drives all 29 motors; rt/arm_sdk is blended by its weight (motor_cmd[29].q)\n"
+               "  over a standing controller. Each 2 ms physics step publishes rt/lowstate (CRC set, the simulator's\n"
+               "  signature in reserve[0]). A rejected command leaves the last good one in force. See docs/g1.md.\n"});
   return t;
 }
 

@@ -23,5 +23,9 @@ int cmd_render(int argc, char** argv);
 int cmd_send(int argc, char** argv);
 int cmd_log2csv(int argc, char** argv);
 int cmd_serve(int argc, char** argv);
+// DDS plugin commands (sim also needs the MuJoCo plugin); without them they report that and
+// return 2 (cmd_dds_missing.cpp).
+int cmd_g1(int argc, char** argv);
+int cmd_sim(int argc, char** argv);
 
 }  // namespace pamor::cli

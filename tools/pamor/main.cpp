@@ -24,6 +24,7 @@ const Runner kRunners[] = {
     {"info", pamor::cli::cmd_info},     {"check", pamor::cli::cmd_check},       {"render", pamor::cli::cmd_render},
     {"bench", pamor::cli::cmd_bench},   {"quantize", pamor::cli::cmd_quantize}, {"retarget", pamor::cli::cmd_retarget},
     {"send", pamor::cli::cmd_send},     {"log2csv", pamor::cli::cmd_log2csv},   {"serve", pamor::cli::cmd_serve},
+    {"g1", pamor::cli::cmd_g1},         {"sim", pamor::cli::cmd_sim},
 };
 
 void print_overview() {

@@ -19,15 +19,26 @@
 
 namespace pamor::runtime {
 
+struct SafeLoopResult {
+  std::uint64_t ticks = 0, commands_sent = 0, states_fresh = 0, states_rejected = 0;
+  std::uint64_t late_ticks = 0;  ///< ticks that started more than half a period late
+  double max_lateness_ms = 0;    ///< the worst start delay of a tick
+};
+
+/// A snapshot the loop hands to another thread (a status printer) now and then.
+struct SafeLoopStatus {
+  double t = 0.0;
+  SafetyState state = SafetyState::waiting;
+  SafetyCounters safety{};
+  SafeLoopResult loop{};
+};
+using SafeLoopStatusQueue = SpscQueue<SafeLoopStatus, 8>;
+
 struct SafeLoopOptions {
   double duration_s = 0.0;  ///< then an orderly stop (0: run until stopped)
   double linger_s = 0.2;    ///< keep sending the final (released) command this long before returning
-};
-
-struct SafeLoopResult {
-  std::uint64_t ticks = 0, commands_sent = 0, states_fresh = 0, states_rejected = 0;
-  double late_ticks = 0;        ///< ticks that started more than half a period late
-  double max_lateness_ms = 0;   ///< the worst start delay of a tick
+  SafeLoopStatusQueue* status = nullptr;  ///< if set: a snapshot every status_period_s (dropped when full)
+  double status_period_s = 1.0;
 };
 
 /// Runs until the safety filter has stopped. `frame_sinks` see every frame the Player emits (to log
@@ -46,7 +57,7 @@ SafeLoopResult run_safe_control_loop(P& player, SafetyFilter& safety, RobotLink&
   const auto t0 = Clock::now();
   auto next = t0;
   SafeLoopResult r;
-  double stopped_at = -1.0;
+  double stopped_at = -1.0, status_at = 0.0;
   bool stop_sent = false;
   JointState state;
   for (;;) {
@@ -91,6 +102,10 @@ SafeLoopResult run_safe_control_loop(P& player, SafetyFilter& safety, RobotLink&
       ++r.commands_sent;
     }
     ++r.ticks;
+    if (o.status && now >= status_at) {
+      status_at = now + o.status_period_s;
+      o.status->push(SafeLoopStatus{now, safety.state(), safety.counters(), r});
+    }
     if (safety.finished()) {
       if (stopped_at < 0.0) stopped_at = now;
       if (now - stopped_at >= o.linger_s) break;

@@ -91,8 +91,9 @@ inline const char* to_string(SafetyState s) noexcept {
   return "?";
 }
 
-/// Why the filter acted. Each is counted; each state change and the first clamp of each kind in a
-/// run of ticks is also queued as an event for the log.
+/// Why the filter acted. Each is counted; each state change, timeout and stop is also queued as an
+/// event for the log, and so is a clamp or a limit, at most once a second per kind (a fast motion
+/// can be limited on many ticks; the counters have them all).
 enum class SafetyEventKind : std::uint8_t {
   state_change,       ///< value = the new SafetyState
   position_clamped,   ///< a target beyond a joint limit (joint, value = the target)
@@ -386,6 +387,13 @@ class SafetyFilter {
   }
 
   void event(double now, SafetyEventKind k, int joint = -1, float value = 0.0f) noexcept {
+    if (k == SafetyEventKind::position_clamped || k == SafetyEventKind::velocity_limited ||
+        k == SafetyEventKind::acceleration_limited || k == SafetyEventKind::non_finite_frame ||
+        k == SafetyEventKind::bad_state) {
+      double& last = last_logged_[std::size_t(k)];
+      if (now - last < 1.0) return;
+      last = now;
+    }
     if (!events_.push(SafetyEvent{now, k, joint, value})) ++n_.events_dropped;
   }
 
@@ -402,6 +410,11 @@ class SafetyFilter {
   bool have_state_ = false, have_frame_ = false, stop_ = false, state_late_ = false, frame_late_ = false;
   bool clamped_before_ = false, vel_before_ = false, acc_before_ = false;
   SafetyCounters n_{};
+  std::array<double, 16> last_logged_ = [] {
+    std::array<double, 16> a{};
+    a.fill(-1e300);
+    return a;
+  }();
   SpscQueue<SafetyEvent, 256> events_;
 };
 
