@@ -88,7 +88,8 @@ if(PAMOR_BUILD_TESTS)
         COMMAND sh ${PAMOR_DDS_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/g1_end_to_end.sh ${scenario} $<TARGET_FILE:pamor>
                 $<TARGET_FILE:pamor_dds_g1_peer> ${PROJECT_SOURCE_DIR}/weights/pamor-small
                 ${PROJECT_SOURCE_DIR}/assets/g1/urdf/g1_29dof_rev_1_0.urdf ${CMAKE_CURRENT_BINARY_DIR}/g1_end_to_end)
-      set_tests_properties(g1_${scenario} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS dds RESOURCE_LOCK pamor_g1_loop)
+      set_tests_properties(g1_${scenario} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS dds RESOURCE_LOCK pamor_g1_loop
+        ENVIRONMENT "PAMOR_HAVE_LCM=$<BOOL:$<TARGET_EXISTS:pamor_lcm>>;PAMOR_HAVE_RENDER=$<BOOL:$<TARGET_EXISTS:pamor_mujoco_render>>")
     endforeach()
   endif()
 endif()

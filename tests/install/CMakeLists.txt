@@ -12,5 +12,7 @@ add_test(NAME install_and_find_package
     -DMODEL_DIR=${PROJECT_SOURCE_DIR}/weights/pamor-small
     -DWITH_MUJOCO=$<TARGET_EXISTS:pamor_mujoco>
     -DWITH_MUJOCO_RENDER=$<TARGET_EXISTS:pamor_mujoco_render>
+    -DWITH_LCM=$<TARGET_EXISTS:pamor_lcm>
+    -DWITH_DDS=$<TARGET_EXISTS:pamor_dds>
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_and_consume.cmake)
 set_tests_properties(install_and_find_package PROPERTIES TIMEOUT 3600)

@@ -4,8 +4,9 @@
 #    after the line `<!-- install-commands -->`) exactly as written, from the source folder,
 #    except that `build` and `/opt/pamor` name a scratch folder and prefix here.
 # 2. Builds the consumer project against the prefix with find_package(pamor) and runs it.
-# 3. Configures it once more asking for a component that is not built (dds): that must fail and
-#    name the component and why.
+# 3. Configures it once more asking for a component that is not built (the first of dds, lcm,
+#    mujoco that this build skipped; where all were built, a name that is no component): that must
+#    fail and name the component and why.
 cmake_minimum_required(VERSION 3.16)  # policies of this century (CMP0054: quoted strings are not variables)
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(build "${WORK_DIR}/build-pamor")
@@ -61,6 +62,7 @@ endforeach()
 # --- 2. the consumer ----------------------------------------------------------------------------------
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/build" -G "${GENERATOR}"
   "-DCMAKE_PREFIX_PATH=${prefix}" "-DWITH_MUJOCO=${WITH_MUJOCO}" "-DWITH_MUJOCO_RENDER=${WITH_MUJOCO_RENDER}" -DWITH_PRESETS=ON
+  "-DWITH_DDS=${WITH_DDS}"
   RESULT_VARIABLE rc)
 if(rc)
   message(FATAL_ERROR "configuring the consumer failed (${rc})")
@@ -94,18 +96,38 @@ if(WITH_MUJOCO_RENDER)
   endif()
 endif()
 
+if(WITH_DDS)
+  execute_process(COMMAND "${WORK_DIR}/build/consumer_dds" RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+  message(STATUS "consumer_dds printed: ${out}")
+  if(rc OR NOT out MATCHES "dds crc 6ca2fb6c")
+    message(FATAL_ERROR "the DDS consumer did not run correctly (${rc}): ${out}")
+  endif()
+endif()
+
 # --- 3. a component that was not built -----------------------------------------------------------
-# dds is never built (the transport does not exist yet); the reason depends on the machine.
+# The reason depends on the machine (a dependency not found, or PAMOR_WITH_<NAME>=OFF).
+if(NOT WITH_DDS)
+  set(missing dds)
+  set(expected "component 'dds': not built when pamor was configured: (CycloneDDS or idlc not found|PAMOR_WITH_DDS=OFF)")
+elseif(NOT WITH_LCM)
+  set(missing lcm)
+  set(expected "component 'lcm': not built when pamor was configured: (LCM or lcm-gen not found|PAMOR_WITH_LCM=OFF)")
+elseif(NOT WITH_MUJOCO)
+  set(missing mujoco)
+  set(expected "component 'mujoco': not built when pamor was configured: (MuJoCo not found|PAMOR_WITH_MUJOCO=OFF)")
+else()
+  set(missing nosuch)
+  set(expected "component 'nosuch': not a component of pamor \\(components: core, .*dds.*\\)")
+endif()
 execute_process(COMMAND ${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/build-missing" -G "${GENERATOR}"
-  "-DCMAKE_PREFIX_PATH=${prefix}" -DREQUIRE_COMPONENT=dds
+  "-DCMAKE_PREFIX_PATH=${prefix}" -DREQUIRE_COMPONENT=${missing}
   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 string(REGEX REPLACE "[ \t\r\n]+" " " said "${out}${err}")  # CMake wraps its messages
-set(expected "component 'dds': not built when pamor was configured: (CycloneDDS not found|PAMOR_WITH_DDS=OFF|CycloneDDS .* found, but the transport is not implemented yet)")
 if(NOT rc)
-  message(FATAL_ERROR "find_package(pamor REQUIRED COMPONENTS dds) succeeded; it must fail: ${said}")
+  message(FATAL_ERROR "find_package(pamor REQUIRED COMPONENTS ${missing}) succeeded; it must fail: ${said}")
 endif()
 if(NOT said MATCHES "${expected}")
-  message(FATAL_ERROR "find_package(pamor REQUIRED COMPONENTS dds) failed without naming the component and why "
+  message(FATAL_ERROR "find_package(pamor REQUIRED COMPONENTS ${missing}) failed without naming the component and why "
                       "(expected /${expected}/): ${said}")
 endif()
 string(REGEX MATCH "Reason given by package: [^.]*" reason "${said}")

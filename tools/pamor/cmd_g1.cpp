@@ -67,6 +67,24 @@ void print_status(const runtime::SafeLoopStatus& s) {
               (unsigned long long)s.loop.late_ticks, s.loop.max_lateness_ms);
 }
 
+// Each primitive's telemetry, from the control thread to this one without blocking.
+class TelemetryLines final : public runtime::StatusSink {
+ public:
+  void on_primitive(const runtime::PrimitiveTelemetry& t) noexcept override { queue_.push(t); }
+  void on_status(const runtime::PlayerStatus&) noexcept override {}
+  void print() {
+    runtime::PrimitiveTelemetry t;
+    while (queue_.pop(t))
+      std::printf("primitive %4llu  %6.1f ms  commanded v %+.2f a %+.2f  measured v %+.2f a %+.2f  misses %llu  commands %llu\n",
+                  (unsigned long long)t.primitive, double(t.generation_ms), double(t.valence), double(t.arousal),
+                  double(t.valence_measured), double(t.arousal_measured), (unsigned long long)t.deadline_misses,
+                  (unsigned long long)t.commands);
+  }
+
+ private:
+  runtime::SpscQueue<runtime::PrimitiveTelemetry, 64> queue_;
+};
+
 void print_message(const dds::LowCmd& m, runtime::CommandMode mode, bool full) {
   std::printf("  %s: mode_pr %u mode_machine %u weight(slot 29 q) %.3f crc 0x%08X\n", dds::command_topic(mode), unsigned(m.mode_pr),
               unsigned(m.mode_machine), double(m.motor_cmd[29].q), unsigned(m.crc));
@@ -165,6 +183,8 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
   player->start();
 
   runtime::SafeLoopStatusQueue statuses;
+  TelemetryLines telemetry;
+  runtime::StatusSink* const status_sinks[] = {&telemetry};
   runtime::SafeLoopOptions lopt;
   lopt.duration_s = s.duration;
   lopt.status = &statuses;
@@ -173,7 +193,7 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
   std::exception_ptr failure;
   std::thread control([&] {
     try {
-      result = runtime::run_safe_control_loop(*player, safety, link, g_stop, lopt);
+      result = runtime::run_safe_control_loop(*player, safety, link, g_stop, lopt, nullptr, 0, status_sinks, 1);
     } catch (...) {
       failure = std::current_exception();
     }
@@ -195,6 +215,7 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
   const auto drain = [&] {
     while (safety.pop_event(e)) print_event(e);
     while (statuses.pop(st)) print_status(st);
+    telemetry.print();
     std::fflush(stdout);
   };
   while (!loop_done.load()) {

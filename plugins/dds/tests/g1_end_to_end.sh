@@ -17,6 +17,7 @@ SCENARIO=$1 PAMOR=$2 PEER=$3 MODEL=$4 URDF=$5 WORK=$6
 HERE=$(cd "$(dirname "$0")" && pwd)
 PY=/usr/bin/python3
 DOMAIN=7
+LCM_URL="udpm://239.255.76.67:7667?ttl=0"
 W=$WORK/$SCENARIO
 rm -rf "$W" && mkdir -p "$W" || exit 1
 cd "$W" || exit 1
@@ -42,14 +43,32 @@ arm_sdk_signal)
   "$PEER" --domain $DOMAIN --iface lo --duration 16 --log peer.csv --initial $INIT > peer.out 2>&1 &
   peer=$!
   sleep 0.3
-  g1_bg --mode arm_sdk
+  # Operator commands: a valence on stdin at ~4 s and, where the LCM plugin is built, an arousal
+  # over LCM (PAMOR_COMMAND) at ~6 s; both must show in the primitives' telemetry.
+  mkfifo cmds
+  (if [ "${PAMOR_HAVE_LCM:-0}" = 1 ]; then set -- --lcm-url "$LCM_URL"; else set --; fi
+   exec "$PAMOR" g1 --model "$MODEL" --prompt "wave right hand" --domain $DOMAIN --iface lo --mode arm_sdk "$@" \
+     < cmds > g1.out 2>&1) &
   g1=$!
-  sleep 8
+  exec 3> cmds
+  sleep 4
+  echo "valence -0.8" >&3
+  sleep 2
+  [ "${PAMOR_HAVE_LCM:-0}" = 1 ] && { "$PAMOR" send --lcm-url "$LCM_URL" --arousal 0.9 || fail "pamor send"; }
+  sleep 2
   ts=$(now)
   kill -TERM $g1
   wait $g1; rc=$?
   [ $rc -eq 0 ] || fail "pamor g1 exited $rc after SIGTERM"
+  exec 3>&-
   grep -q "stopped (signal)" g1.out || fail "no orderly stop reported"
+  grep -q "commanded v -0.80" g1.out || fail "the stdin command 'valence -0.8' never took effect"
+  if [ "${PAMOR_HAVE_LCM:-0}" = 1 ]; then
+    grep -q "commanded v -0.80 a +0.90" g1.out || fail "the LCM command (arousal 0.9) never took effect"
+    echo "ok: a stdin command and an LCM command took effect"
+  else
+    echo "ok: a stdin command took effect (no LCM plugin: the LCM command is not tried)"
+  fi
   kill -TERM $peer; wait $peer
   check --mode arm_sdk --rate 50 --initial 0.15 --fault signal --fault-at "$(since "$t0" "$ts")"
   ;;
@@ -107,8 +126,9 @@ dry_run)
   ;;
 sim)
   for mode in lowcmd arm_sdk; do
+    if [ $mode = arm_sdk ] && [ "${PAMOR_HAVE_RENDER:-0}" = 1 ]; then set -- --render final.png; else set --; fi
     "$PAMOR" sim --domain $DOMAIN --iface lo --band --duration 12 --record exec_$mode.csv \
-      --record-commanded cmd_$mode.csv > sim.out 2>&1 &
+      --record-commanded cmd_$mode.csv "$@" > sim.out 2>&1 &
     sim=$!
     sleep 1
     g1 --mode $mode --duration 7 > g1.out 2>&1 < /dev/null; rc=$?
@@ -138,6 +158,10 @@ print("ok: %s tracking in simulation, RMS %.3f rad, max %.3f rad; pelvis >= %.3f
 assert rms < 0.2 and zmin > 0.6, "tracking RMS %.3f, pelvis min %.3f" % (rms, zmin)
 EOF
   done
+  if [ "${PAMOR_HAVE_RENDER:-0}" = 1 ]; then
+    [ "$(head -c 4 final.png | od -An -c | tr -d ' ')" = "211PNG" ] || fail "sim --render wrote no PNG"
+    echo "ok: sim --render wrote final.png"
+  fi
   ;;
 *) echo "unknown scenario $SCENARIO"; exit 2 ;;
 esac
