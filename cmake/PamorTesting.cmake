@@ -17,6 +17,9 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 set(PAMOR_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/tests/data")
+# Tests that use a network run through this: a private network namespace with only lo, set up for
+# multicast, so that nothing they send can leave the host (exit 77, a skip, where none can be made).
+set(PAMOR_NETNS "${PROJECT_SOURCE_DIR}/scripts/netns.sh")
 
 # The Python with the PyTorch reference's dependencies (Debian's python3-torch, python3-numpy).
 set(PAMOR_PYTHON "/usr/bin/python3" CACHE FILEPATH

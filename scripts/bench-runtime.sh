@@ -24,9 +24,8 @@ done
 if [ "${PAMOR_BENCH_INSIDE:-}" != 1 ]; then
   command -v lcm-logger >/dev/null || { echo "bench-runtime: needs lcm-logger (scripts/setup-debian.sh lcm)" >&2; exit 1; }
   [ -x "$pamor" ] || { echo "bench-runtime: no $pamor (build first)" >&2; exit 1; }
-  exec env PAMOR_BENCH_INSIDE=1 unshare -n sh "$0" --minutes "$minutes" --rate "$rate" --model "$model" --pamor "$pamor" --out "$out"
+  exec env PAMOR_BENCH_INSIDE=1 sh "$(dirname "$0")/netns.sh" sh "$0" --minutes "$minutes" --rate "$rate" --model "$model" --pamor "$pamor" --out "$out"
 fi
-ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo
 URL='udpm://239.255.76.67:7667?ttl=0'
 rm -rf "$out" && mkdir -p "$out"
 lcm-logger -f --lcm-url="$URL" "$out/run.lcmlog" >"$out/logger.out" 2>&1 &

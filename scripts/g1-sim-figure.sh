@@ -15,7 +15,7 @@ echo "| prompt | all joints RMS / max (rad) | waist + arms RMS / max (rad) | low
 echo "|---|---|---|---|"
 for i in "${!prompts[@]}"; do
   p=${prompts[$i]}
-  sh plugins/dds/tests/netns.sh sh -c "
+  sh scripts/netns.sh sh -c "
     '$pamor' sim --band --duration 13 --record '$tmp/exec$i.csv' --record-commanded '$tmp/cmd$i.csv' > '$tmp/sim$i.out' &
     sleep 1
     '$pamor' g1 --model weights/pamor-small --prompt '$p' --valence 0.5 --arousal 0.3 --domain 1 --iface lo \

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds everything and runs every test (the Quick start's second command). Does its own set-up.
 #   scripts/test.sh              all targets and plugins, warnings as errors, build/
-#   scripts/test.sh --sanitize   the core tests under AddressSanitizer + UBSan, build-sanitize/
+#   scripts/test.sh --sanitize   the core and DDS tests under AddressSanitizer + UBSan, build-sanitize/
 #     (at -O1 with line tables only, as the sanitizers' documentation suggests: the same checks,
 #     a cheaper compile than -O2 -g; the tool without the paper preset, which no test runs)
 set -euo pipefail
@@ -11,7 +11,7 @@ jobs=$(nproc)
 if [ "${1:-}" = --sanitize ]; then
   scripts/setup-debian.sh build
   cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
-    -DPAMOR_WARNINGS_AS_ERRORS=ON -DPAMOR_TOOL_PRESETS="small;tiny" -DPAMOR_BUILD_PRESETS=OFF -DPAMOR_SANITIZE=address,undefined -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_WITH_DDS=OFF -DPAMOR_BUILD_BENCHMARKS=OFF
+    -DPAMOR_WARNINGS_AS_ERRORS=ON -DPAMOR_TOOL_PRESETS="small;tiny" -DPAMOR_BUILD_PRESETS=OFF -DPAMOR_SANITIZE=address,undefined -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E install_and_find_package

@@ -42,9 +42,9 @@ install(FILES ${PAMOR_DDS_TYPES_H} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/pamor
 install(FILES ${_idl} DESTINATION ${CMAKE_INSTALL_DATADIR}/pamor/dds)
 
 if(PAMOR_BUILD_TESTS)
-  # Every test that opens a DDS domain runs through this wrapper: a private network namespace with
-  # only lo, so nothing reaches a real network or meets other DDS programs (exit 77: skipped).
-  set(PAMOR_DDS_NETNS ${CMAKE_CURRENT_SOURCE_DIR}/tests/netns.sh)
+  # Every test that opens a DDS domain runs through ${PAMOR_NETNS} (scripts/netns.sh): a private
+  # network namespace with only lo, so nothing reaches a real network or meets other DDS programs
+  # (exit 77: skipped).
 
   # A fake ideal G1 in plain C: idlc's types and libddsc only, its own CRC, no pamor code, so that
   # it checks the library against an independent peer (tests/g1_peer.c has the usage).
@@ -62,7 +62,7 @@ if(PAMOR_BUILD_TESTS)
   target_compile_definitions(test_dds_channel PRIVATE PAMOR_DDS_G1_PEER="$<TARGET_FILE:pamor_dds_g1_peer>")
   add_dependencies(test_dds_channel pamor_dds_g1_peer)
   pamor_target_warnings(test_dds_channel)
-  add_test(NAME test_dds_channel COMMAND sh ${PAMOR_DDS_NETNS} $<TARGET_FILE:test_dds_channel>)
+  add_test(NAME test_dds_channel COMMAND sh ${PAMOR_NETNS} $<TARGET_FILE:test_dds_channel>)
   set_tests_properties(test_dds_channel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS dds
     ENVIRONMENT "PAMOR_DDS_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/test_channel")
 
@@ -72,7 +72,7 @@ if(PAMOR_BUILD_TESTS)
   target_compile_definitions(test_dds_g1_link PRIVATE PAMOR_DDS_G1_PEER="$<TARGET_FILE:pamor_dds_g1_peer>")
   add_dependencies(test_dds_g1_link pamor_dds_g1_peer)
   pamor_target_warnings(test_dds_g1_link)
-  add_test(NAME test_dds_g1_link COMMAND sh ${PAMOR_DDS_NETNS} $<TARGET_FILE:test_dds_g1_link>)
+  add_test(NAME test_dds_g1_link COMMAND sh ${PAMOR_NETNS} $<TARGET_FILE:test_dds_g1_link>)
   set_tests_properties(test_dds_g1_link PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS dds
     ENVIRONMENT "PAMOR_DDS_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/test_g1_link")
 
@@ -85,7 +85,7 @@ if(PAMOR_BUILD_TESTS)
     endif()
     foreach(scenario IN LISTS _scenarios)
       add_test(NAME g1_${scenario}
-        COMMAND sh ${PAMOR_DDS_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/g1_end_to_end.sh ${scenario} $<TARGET_FILE:pamor>
+        COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/g1_end_to_end.sh ${scenario} $<TARGET_FILE:pamor>
                 $<TARGET_FILE:pamor_dds_g1_peer> ${PROJECT_SOURCE_DIR}/weights/pamor-small
                 ${PROJECT_SOURCE_DIR}/assets/g1/urdf/g1_29dof_rev_1_0.urdf ${CMAKE_CURRENT_BINARY_DIR}/g1_end_to_end)
       set_tests_properties(g1_${scenario} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS dds RESOURCE_LOCK pamor_g1_loop

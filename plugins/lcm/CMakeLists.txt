@@ -55,7 +55,7 @@ if(PAMOR_BUILD_TESTS)
       pamor_add_skipped_test(lcm_end_to_end "lcm-logger not found (apt-get install liblcm-bin)")
     else()
       add_test(NAME lcm_end_to_end
-        COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/end_to_end.sh $<TARGET_FILE:pamor> ${PAMOR_LCM_LOGGER}
+        COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/end_to_end.sh $<TARGET_FILE:pamor> ${PAMOR_LCM_LOGGER}
                 ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_BINARY_DIR}/end_to_end)
       set_tests_properties(lcm_end_to_end PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS lcm)
     endif()

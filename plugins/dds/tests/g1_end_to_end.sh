@@ -1,5 +1,5 @@
 #!/bin/sh
-# `pamor g1` against a robot on DDS, inside a private network namespace (run through netns.sh):
+# `pamor g1` against a robot on DDS, inside a private network namespace (run through scripts/netns.sh):
 # either g1_peer, an independent fake G1 in plain C that logs every message it receives, or
 # `pamor sim`, the MuJoCo G1. check_g1_log.py then checks the peer's log against the URDF's limits
 # and the safety filter's stated timings (docs/g1.md).
@@ -27,7 +27,7 @@ fail() {
   for f in g1.out peer.out sim.out; do [ -f "$f" ] && sed "s/^/  $f| /" "$f" | tail -25; done
   exit 1
 }
-[ "${PAMOR_NETNS_INSIDE:-}" = 1 ] || fail "run me through netns.sh (a private network namespace)"
+[ "${PAMOR_NETNS_INSIDE:-}" = 1 ] || fail "run me through scripts/netns.sh (a private network namespace)"
 [ -x $PY ] || { echo "g1_end_to_end: skipped: $PY not found (the checks are Python, standard library only)"; exit 77; }
 check() { $PY "$HERE/check_g1_log.py" peer.csv --urdf "$URDF" "$@" || fail "check_g1_log.py $*"; }
 now() { date +%s.%N; }

@@ -1,5 +1,5 @@
 // Domain, Writer and Reader on a private DDS domain over lo (ctest runs this binary inside a
-// network namespace of its own, tests/netns.sh): setup errors, matching, take_latest's newest
+// network namespace of its own, scripts/netns.sh): setup errors, matching, take_latest's newest
 // sample; then the library against tests/g1_peer.c, an independent C peer playing an ideal G1:
 // the state it publishes reads back as --initial, and every command we send arrives with a
 // correct CRC and moves its reported joints.
@@ -145,10 +145,10 @@ TEST(DdsChannel, WriterAndReaderMatchAndTheNewestIsTaken) {
 }
 
 // No interface named: CycloneDDS picks one itself, which outside the namespace would be a real
-// network, so this case runs only inside tests/netns.sh (where lo is all there is).
+// network, so this case runs only inside scripts/netns.sh (where lo is all there is).
 TEST(DdsChannel, DefaultInterfaceInsideTheNamespace) {
   const char* inside = std::getenv("PAMOR_NETNS_INSIDE");
-  if (inside == nullptr || std::string(inside) != "1") GTEST_SKIP() << "only inside tests/netns.sh";
+  if (inside == nullptr || std::string(inside) != "1") GTEST_SKIP() << "only inside scripts/netns.sh";
   dds::Domain d(dds::DomainConfig{kDomain + 1, ""});
   dds::Domain same(dds::DomainConfig{kDomain + 1, ""});  // implicit domains may be shared
   dds::Writer<LowState> w(d, dds::kLowStateTopic);

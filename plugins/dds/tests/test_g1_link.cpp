@@ -3,7 +3,7 @@
 // range and carry NaN, against g1_peer (an independent fake G1 in C that logs every message it
 // receives). Every logged message must be finite, inside the URDF limits minus the margin, within
 // the velocity limit of the one before, and carry a CRC the peer's own code accepts. Runs inside a
-// private network namespace (netns.sh).
+// private network namespace (scripts/netns.sh).
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <spawn.h>
@@ -65,7 +65,7 @@ pid_t spawn_peer(const std::string& log) {
 }
 
 TEST(G1Link, HostileFramesReachTheWireOnlyAsSafeCommands) {
-  if (!std::getenv("PAMOR_NETNS_INSIDE")) GTEST_SKIP() << "run through netns.sh";
+  if (!std::getenv("PAMOR_NETNS_INSIDE")) GTEST_SKIP() << "run through scripts/netns.sh";
   const char* dir = std::getenv("PAMOR_DDS_TEST_DIR");
   const std::string log = std::string(dir ? dir : "/tmp") + "/hostile.csv";
   std::system(("mkdir -p '" + std::string(dir ? dir : "/tmp") + "'").c_str());

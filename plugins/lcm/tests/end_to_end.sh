@@ -7,8 +7,8 @@
 # frame on, for good, and the measured valence, from the primitive after, rises by at least 0.3), and serve's exit status 0 on SIGTERM. Then a second run at 20 Hz whose
 # frames must equal `pamor generate`'s for the same seed and conditions.
 #
-# All of it runs inside a private network namespace (unshare -n) with only lo, set up for
-# multicast, so not a packet reaches a real network, not even the IGMP join; where a namespace
+# All of it runs inside a private network namespace (scripts/netns.sh: unshare -n, only lo, set up
+# for multicast), so not a packet reaches a real network, not even the IGMP join; where a namespace
 # cannot be made the test is skipped (exit 77) with the reason.
 #
 # usage: end_to_end.sh PAMOR LCM_LOGGER MODEL_DIR WORK_DIR
@@ -17,18 +17,8 @@ PAMOR=$1 LOGGER=$2 MODEL=$3 WORK=$4
 skip() { echo "lcm_end_to_end: skipped: $*"; exit 77; }
 fail() { echo "lcm_end_to_end: FAILED: $*"; [ -f "$WORK/serve.out" ] && sed 's/^/  serve| /' "$WORK/serve.out" | tail -20; exit 1; }
 
-if [ "${PAMOR_E2E_INSIDE:-}" != 1 ]; then
-  command -v unshare >/dev/null || skip "unshare not found (util-linux)"
-  command -v ip >/dev/null || skip "ip not found (iproute2)"
-  if unshare -n true 2>/dev/null; then ns="unshare -n"
-  elif unshare -r -n true 2>/dev/null; then ns="unshare -r -n"
-  else skip "cannot make a private network namespace here (unshare -n is not permitted)"; fi
-  exec env PAMOR_E2E_INSIDE=1 $ns sh "$0" "$@"
-fi
-
-# Inside the namespace: lo only, with the multicast route on it.
-ip link set lo up && ip link set lo multicast on && ip route add 224.0.0.0/4 dev lo || skip "cannot set up lo for multicast in the namespace"
-[ "$(ip -o link show | grep -vc ': lo:')" -eq 0 ] || fail "the namespace has an interface besides lo"
+# Inside the namespace scripts/netns.sh made: lo only, with the multicast route on it.
+[ "${PAMOR_NETNS_INSIDE:-}" = 1 ] || skip "run me through scripts/netns.sh (a private network namespace)"
 URL='udpm://239.255.76.67:7667?ttl=0'
 rm -rf "$WORK" && mkdir -p "$WORK" || fail "cannot make $WORK"
 LOG=$WORK/stream.lcmlog

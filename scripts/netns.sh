@@ -1,8 +1,8 @@
 #!/bin/sh
 # Runs a command inside a private network namespace that has only lo, set up for multicast, so
-# that DDS discovery and data (multicast and unicast) can never leave this host or meet another
-# DDS program on it. Where a namespace cannot be made, exits 77 (ctest's SKIP_RETURN_CODE) with
-# the reason. The command's exit status is the script's.
+# that what it sends (LCM multicast and its IGMP join, DDS discovery and data) can never leave this
+# host or meet another program on it. Where a namespace cannot be made, exits 77 (ctest's
+# SKIP_RETURN_CODE) with the reason. The command's exit status is the script's.
 #
 # usage: netns.sh COMMAND [ARGS...]
 set -u
