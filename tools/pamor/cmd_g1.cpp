@@ -43,6 +43,7 @@ struct G1Settings {
   dds::DomainConfig domain;
   double rate = 50.0, duration = 0.0, wait_state = 5.0, stall_after = -1.0, max_velocity = 0.0, max_acceleration = 0.0;
   bool dry_run = false, balance_controller = false;
+  unsigned mode_machine = 5;
 };
 
 void print_event(const runtime::SafetyEvent& e) {
@@ -122,6 +123,16 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
     throw Error("no valid rt/lowstate on " + where + " within " + number_text(s.wait_state) +
                 " s (is the robot or 'pamor sim' running there? bad CRCs: " + std::to_string(link.counters().bad_crc) +
                 "); nothing was sent");
+  // The model and the joint order are the 29-DoF G1's (mode_machine 5); other G1 variants use the
+  // motor slots differently (the 23-DoF robot, the dual-arm one), so a wrong robot is refused.
+  if (have_state && state.mode_machine != s.mode_machine) {
+    const std::string why = "the robot on " + where + " reports mode_machine " + std::to_string(unsigned(state.mode_machine)) +
+                            ", not " + std::to_string(s.mode_machine) +
+                            " (the 29-DoF G1 rev 1.0 this model and joint order are for); pass --mode-machine N only if that "
+                            "robot has the same 29 joints in the same motor slots";
+    if (!s.dry_run) throw Error("refusing to start: " + why);
+    std::printf("note: a real run would refuse: %s\n", why.c_str());
+  }
   if (s.mode == runtime::CommandMode::lowcmd && !s.balance_controller && !(have_state && link.peer_is_simulator())) {
     const std::string why = "rt/lowcmd drives all 29 joints and the G1 falls unless a balance controller runs; the peer on " + where +
                             " is not 'pamor sim'. Use --mode arm_sdk on a real robot, or pass --i-have-a-balance-controller";
@@ -269,6 +280,7 @@ int cmd_g1(int argc, char** argv) {
   s.max_velocity = args.get_double("--max-velocity", runtime::SafetyConfig{}.max_velocity, Range::closed(0.1, gd::kMaxVelocity));
   s.max_acceleration =
       args.get_double("--max-acceleration", runtime::SafetyConfig{}.max_acceleration, Range::closed(1.0, gd::kMaxAcceleration));
+  s.mode_machine = unsigned(args.get_int("--mode-machine", 5, 0, 255));
   s.dry_run = args.flag("--dry-run");
   s.balance_controller = args.flag("--i-have-a-balance-controller");
   s.lcm_url = args.str("--lcm-url", "");

@@ -384,6 +384,8 @@ inline std::vector<CommandSpec> make_table() {
                                                      " (default 150)"},
                 {"--dry-run", "", "print the first messages it would send (no writer is created) and exit"},
                 {"--i-have-a-balance-controller", "", "allow --mode lowcmd on a peer that is not 'pamor sim'"},
+                {"--mode-machine", "N", "the robot type rt/lowstate must report (default 5, the 29-DoF G1 rev 1.0); any other\n"
+                                        "is refused, since other G1 variants use the motor slots differently"},
                 {"--fault-stall-after", "S", "testing: stall the generator after S seconds (the watchdog must hold, damp, release)"}},
                "  Commands on stdin, one per line: valence V, arousal A, prompt P, hold, resume, reset, stop.\n"
                "  It starts from the pose rt/lowstate reports and ramps to the stream over >= 2 s (arm_sdk: after\n"

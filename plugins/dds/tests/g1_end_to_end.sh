@@ -6,7 +6,7 @@
 #
 # usage: g1_end_to_end.sh SCENARIO PAMOR G1_PEER MODEL_DIR URDF WORK_DIR
 #   arm_sdk_signal  arm_sdk at 50 Hz from a non-zero pose, ended by SIGTERM: weight ramps, limits, exit 0
-#   refuse_lowcmd   lowcmd on a peer that is not the simulator: refused, nothing sent
+#   refuse_lowcmd   lowcmd on a peer that is not the simulator, or a G1 of another type: refused, nothing sent
 #   lowcmd_stale    lowcmd at 500 Hz; rt/lowstate stops: hold, then damp, then exit
 #   lowcmd_bad_crc  lowcmd at 500 Hz; rt/lowstate's CRC goes bad: the same
 #   arm_sdk_stall   the generator stalls (--fault-stall-after): hold, damp, release the weight
@@ -83,6 +83,17 @@ refuse_lowcmd)
   n=$(($(wc -l < peer.csv) - 1))
   [ "$n" -eq 0 ] || fail "the peer received $n messages"
   echo "ok: refused ($(grep -o 'refusing to start[^;]*' g1.out)); nothing sent"
+  # A G1 of another type (the 23-DoF robot, mode_machine 4): refused in either mode.
+  "$PEER" --domain $DOMAIN --iface lo --duration 8 --log peer23.csv --simulator --mode-machine 4 > peer.out 2>&1 &
+  peer=$!
+  sleep 0.3
+  g1 --mode arm_sdk > g1.out 2>&1 < /dev/null; rc=$?
+  [ $rc -ne 0 ] || fail "pamor g1 started on a robot with mode_machine 4"
+  grep -q "reports mode_machine 4" g1.out || fail "no refusal naming the mode_machine"
+  kill -TERM $peer; wait $peer
+  n=$(($(wc -l < peer23.csv) - 1))
+  [ "$n" -eq 0 ] || fail "the peer received $n messages"
+  echo "ok: a 23-DoF G1 (mode_machine 4) refused; nothing sent"
   ;;
 lowcmd_stale | lowcmd_bad_crc)
   opt=--stale-after; fault=stale

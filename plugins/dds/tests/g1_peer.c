@@ -3,9 +3,9 @@
  * CRC written from Unitree's documented algorithm, so that it is an independent peer.
  *
  * usage: g1_peer --domain N [--iface NAME] --duration S --log OUT.csv [--initial "q0,...,q28"]
- *                [--rate HZ] [--stale-after S] [--bad-crc-after S] [--simulator]
+ *                [--rate HZ] [--stale-after S] [--bad-crc-after S] [--simulator] [--mode-machine N]
  *
- * It publishes rt/lowstate at --rate (default 500 Hz): mode_machine 5, mode_pr 0, tick in ms since
+ * It publishes rt/lowstate at --rate (default 500 Hz): mode_machine 5 (or --mode-machine), mode_pr 0, tick in ms since
  * start, joint q from --initial (default all 0), a correct CRC (a wrong one from --bad-crc-after
  * seconds on; nothing at all from --stale-after seconds on), reserve[0] = "PSIM" only with
  * --simulator. It subscribes to rt/lowcmd and rt/arm_sdk and behaves as an ideal robot: each
@@ -155,6 +155,7 @@ int main(int argc, char** argv) {
   const char* log_path = NULL;
   double duration = -1.0, rate = 500.0, stale_after = -1.0, bad_crc_after = -1.0;
   int simulator = 0;
+  long mode_machine = 5;
   float q_initial[NUM_JOINTS] = {0}, q[NUM_JOINTS];
   int i;
   for (i = 1; i < argc; ++i) {
@@ -172,12 +173,14 @@ int main(int argc, char** argv) {
     else if (strcmp(a, "--rate") == 0) rate = parse_number(argv[++i], a);
     else if (strcmp(a, "--stale-after") == 0) stale_after = parse_number(argv[++i], a);
     else if (strcmp(a, "--bad-crc-after") == 0) bad_crc_after = parse_number(argv[++i], a);
+    else if (strcmp(a, "--mode-machine") == 0) mode_machine = (long)parse_number(argv[++i], a);
     else {
       fprintf(stderr, "g1_peer: unknown option '%s'\n", a);
       usage("see above");
     }
   }
   if (domain < 0 || domain > 232) usage("--domain 0..232 is required");
+  if (mode_machine < 0 || mode_machine > 255) usage("--mode-machine must be in 0..255");
   if (duration <= 0.0) usage("--duration S > 0 is required");
   if (log_path == NULL) usage("--log OUT.csv is required");
   if (!(rate > 0.0 && rate <= 10000.0)) usage("--rate must be in (0, 10000]");
@@ -252,7 +255,7 @@ int main(int argc, char** argv) {
       if (stale_after < 0.0 || t < stale_after) {
         memset(&st, 0, sizeof st);
         st.mode_pr = 0;
-        st.mode_machine = 5;
+        st.mode_machine = (uint8_t)mode_machine;
         st.tick = (uint32_t)(t * 1000.0);
         st.imu_state.quaternion[0] = 1.0f;
         st.imu_state.accelerometer[2] = 9.81f;
