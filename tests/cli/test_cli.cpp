@@ -220,8 +220,9 @@ TEST(CliHelp, EveryAcceptedOptionIsInItsCommandsHelp) {
           << "pamor " << c.name << " --help does not list " << o.name << "\n" << help.output;
       // Accepted: the parser takes it (and its value) and stops at the unknown option after it.
       const Result r = pamor_cli(c.name + " " + o.name + (o.is_flag() ? "" : " 1") + " " + bogus);
-      if (r.output.find("this build has no MuJoCo") != std::string::npos) continue;  // check/render without the plugin
-      if (r.output.find("this build has no LCM plugin") != std::string::npos) continue;  // send/log2csv/serve without it
+      // A command whose plugin this build lacks says so before it parses (check/render: MuJoCo;
+      // send/log2csv/serve: LCM; g1: DDS; sim: DDS and MuJoCo).
+      if (r.output.find(": this build has no ") != std::string::npos) continue;
       EXPECT_EQ(r.status, 2) << c.name << " " << o.name << "\n" << r.output;
       EXPECT_NE(r.output.find("unknown option " + bogus), std::string::npos) << c.name << " " << o.name << "\n" << r.output;
     }

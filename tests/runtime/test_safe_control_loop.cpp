@@ -94,9 +94,10 @@ TEST(SafeControlLoop, AStalledGeneratorIsHeldThenDampedThenReleased) {
   EXPECT_NEAR(s.front().c.q[18], 0.1f, 1e-6);  // starts where the robot is
   const double hold = first_time_in(s, SafetyState::holding), damp = first_time_in(s, SafetyState::damping),
                stopped = first_time_in(s, SafetyState::stopped);
-  // The stream runs out within one primitive (0.4 s) of the stall, then frame_timeout_s (0.2 s).
-  EXPECT_GT(hold, stall_at);
-  EXPECT_LT(hold, stall_at + 0.4 + 0.2 + 0.1);
+  // The stream plays out what it holds (the primitive playing and the one ready: up to 0.8 s), then
+  // frame_timeout_s (0.2 s); 0.15 s of slack for a loaded machine.
+  EXPECT_GT(hold, stall_at) << "the stream starved before the stall: " << r.ticks << " ticks, late " << r.late_ticks;
+  EXPECT_LT(hold, stall_at + 0.8 + 0.2 + 0.15);
   EXPECT_NEAR(damp - hold, 0.5, 0.05);
   EXPECT_NEAR(stopped - damp, 1.0, 0.05);
   EXPECT_LT(s.back().t, 20.0);  // ended by the watchdog, not the duration

@@ -15,8 +15,8 @@ int cmd_g1(int, char**) {
 #if !defined(PAMOR_HAVE_DDS) || !defined(PAMOR_HAVE_MUJOCO)
 int cmd_sim(int, char**) {
   std::fprintf(stderr,
-               "pamor sim: this build lacks the DDS or the MuJoCo plugin (install cyclonedds-dev cyclonedds-tools libmujoco-dev "
-               "and rebuild; see docs/g1.md)\n");
+               "pamor sim: this build has no DDS plugin or no MuJoCo plugin, and needs both (install cyclonedds-dev "
+               "cyclonedds-tools libmujoco-dev and rebuild; see docs/g1.md)\n");
   return 2;
 }
 #endif
