@@ -8,3 +8,10 @@ pamor_add_test(test_safety_filter test_safety_filter.cpp)
 pamor_add_test(test_safe_control_loop test_safe_control_loop.cpp)
 target_compile_definitions(test_safe_control_loop PRIVATE PAMOR_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/weights/pamor-small")
 pamor_target_simd(test_safe_control_loop)
+# The executed-affect monitor on a vendored clip, against the offline labeller.
+pamor_add_test(test_affect_monitor test_affect_monitor.cpp)
+target_compile_definitions(test_affect_monitor PRIVATE PAMOR_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/weights/pamor-small")
+# The closed-loop affect law against synthetic plants.
+pamor_add_test(test_affect_loop test_affect_loop.cpp)
+# The executed-affect tap: routing of operator commands, the closed loop's commands, the reports.
+pamor_add_test(test_executed_affect test_executed_affect.cpp)

@@ -25,6 +25,7 @@
 #include "model_preset.hpp"
 #include "pamor/dds/g1_link.hpp"
 #include "pamor/generator_presets.hpp"
+#include "pamor/runtime/executed_affect.hpp"
 #include "pamor/runtime/player.hpp"
 #include "pamor/runtime/safe_control_loop.hpp"
 #include "stdin_commands.hpp"
@@ -42,7 +43,7 @@ struct G1Settings {
   runtime::CommandMode mode = runtime::CommandMode::arm_sdk;
   dds::DomainConfig domain;
   double rate = 50.0, duration = 0.0, wait_state = 5.0, stall_after = -1.0, max_velocity = 0.0, max_acceleration = 0.0;
-  bool dry_run = false, balance_controller = false;
+  bool dry_run = false, balance_controller = false, affect_loop = false;
   unsigned mode_machine = 5;
 };
 
@@ -85,6 +86,17 @@ class TelemetryLines final : public runtime::StatusSink {
  private:
   runtime::SpscQueue<runtime::PrimitiveTelemetry, 64> queue_;
 };
+
+void print_executed(const runtime::ExecutedAffectReport& r) {
+  std::printf("executed window %4llu  v %+.2f a %+.2f (%s root)  commanded v %+.2f a %+.2f  generated v %+.2f a %+.2f",
+              (unsigned long long)r.executed.window, double(r.executed.valence), double(r.executed.arousal),
+              r.executed.root == runtime::RootSource::estimated ? "estimated" : "true", double(r.commanded_v), double(r.commanded_a),
+              double(r.generated_v), double(r.generated_a));
+  if (r.loop)
+    std::printf("  loop target v %+.2f a %+.2f -> sends v %+.2f%s a %+.2f%s", double(r.target_v), double(r.target_a), double(r.loop_v),
+                r.saturated_v ? " (at its limit)" : "", double(r.loop_a), r.saturated_a ? " (at its limit)" : "");
+  std::printf("\n");
+}
 
 void print_message(const dds::LowCmd& m, runtime::CommandMode mode, bool full) {
   std::printf("  %s: mode_pr %u mode_machine %u weight(slot 29 q) %.3f crc 0x%08X\n", dds::command_topic(mode), unsigned(m.mode_pr),
@@ -166,14 +178,18 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
     return 0;
   }
 
-  StdinCommands stdin_commands(player->open_port());
+  // Operator commands reach the Player through the executed-affect tap, which with --affect-loop
+  // turns their valence and arousal into the loop's target.
+  auto tap = std::make_unique<runtime::ExecutedAffectTap>(player->generator().va_stats(), player->open_port(), s.affect_loop,
+                                                          opt.valence, opt.arousal);
+  StdinCommands stdin_commands(tap->source_port(0));
 #if defined(PAMOR_HAVE_LCM)
   std::unique_ptr<::lcm::LCM> lcm_bus;
   std::unique_ptr<lcm::LcmCommandReceiver> receiver;
   if (!s.lcm_url.empty()) {
     lcm_bus = std::make_unique<::lcm::LCM>(s.lcm_url);
     if (!lcm_bus->good()) throw Error("LCM: cannot open provider '" + s.lcm_url + "'");
-    receiver = std::make_unique<lcm::LcmCommandReceiver>(*lcm_bus, player->open_port());
+    receiver = std::make_unique<lcm::LcmCommandReceiver>(*lcm_bus, tap->source_port(1));
   }
 #endif
 
@@ -199,6 +215,7 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
   runtime::SafeLoopOptions lopt;
   lopt.duration_s = s.duration;
   lopt.status = &statuses;
+  lopt.observer = tap.get();
   std::atomic<bool> loop_done{false};
   runtime::SafeLoopResult result;
   std::exception_ptr failure;
@@ -227,6 +244,8 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
     while (safety.pop_event(e)) print_event(e);
     while (statuses.pop(st)) print_status(st);
     telemetry.print();
+    runtime::ExecutedAffectReport rep;
+    while (tap->pop_report(rep)) print_executed(rep);
     std::fflush(stdout);
   };
   while (!loop_done.load()) {
@@ -282,6 +301,7 @@ int cmd_g1(int argc, char** argv) {
       args.get_double("--max-acceleration", runtime::SafetyConfig{}.max_acceleration, Range::closed(1.0, gd::kMaxAcceleration));
   s.mode_machine = unsigned(args.get_int("--mode-machine", 5, 0, 255));
   s.dry_run = args.flag("--dry-run");
+  s.affect_loop = args.flag("--affect-loop");
   s.balance_controller = args.flag("--i-have-a-balance-controller");
   s.lcm_url = args.str("--lcm-url", "");
 #if !defined(PAMOR_HAVE_LCM)

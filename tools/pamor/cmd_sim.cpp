@@ -6,6 +6,7 @@
 #include <atomic>
 #include <chrono>
 #include <csignal>
+#include <memory>
 #include <cstdio>
 #include <string>
 #include <thread>
@@ -18,8 +19,10 @@
 #include "pamor/dds/channel.hpp"
 #include "pamor/dds/g1_link.hpp"
 #include "pamor/dds/messages.hpp"
+#include "pamor/model/model_folder.hpp"
 #include "pamor/motion/motion_csv.hpp"
 #include "pamor/mujoco/physics_g1.hpp"
+#include "pamor/runtime/affect_monitor.hpp"
 #if defined(PAMOR_HAVE_MUJOCO_RENDER)
 #include "pamor/mujoco/image.hpp"
 #include "pamor/mujoco/offscreen_renderer.hpp"
@@ -50,6 +53,9 @@ int cmd_sim(int argc, char** argv) {
 #if !defined(PAMOR_HAVE_MUJOCO_RENDER)
   if (!render.empty()) throw UsageError("--render: this build has no MuJoCo renderer (docs/mujoco.md)");
 #endif
+  // With --model: the executed affect, per 400 ms window, with the model's statistics and the true pelvis.
+  std::unique_ptr<runtime::AffectMonitor> monitor;
+  if (args.has("--model")) monitor = std::make_unique<runtime::AffectMonitor>(model::ModelFolder::open(args.str("--model")).va_stats);
   mujoco::PhysicsOptions po;
   po.band = args.flag("--band");
   mujoco::PhysicsG1 sim(scene, po);
@@ -123,6 +129,17 @@ int cmd_sim(int argc, char** argv) {
     dds::fill_lowstate(st, true, state_msg);
     lowstate.write(state_msg);
 
+    if (monitor) {
+      const Pose p = sim.pose();
+      const double root[3] = {p.root_pos.x(), p.root_pos.y(), p.root_pos.z()};
+      monitor->on_state(st, sim.time(), root);
+      runtime::ExecutedAffect e;
+      while (monitor->pop(e)) {
+        std::printf("executed window %4llu  t %7.2f s  v %+.2f a %+.2f (true root)\n", (unsigned long long)e.window, e.t_end,
+                    double(e.valence), double(e.arousal));
+        std::fflush(stdout);
+      }
+    }
     if (steps % every == 0) {
       const Pose p = sim.pose();
       min_pelvis = std::min(min_pelvis, p.root_pos.z());

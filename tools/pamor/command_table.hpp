@@ -361,7 +361,7 @@ inline std::vector<CommandSpec> make_table() {
   t.push_back({"g1",
                "pamor g1 --model DIR --prompt P [--mode arm_sdk|lowcmd] [--iface NAME] [--domain N] [--rate HZ] [--valence V] "
                "[--arousal A] [--seed N] [--threads N] [--lcm-url URL] [--duration S] [--max-velocity V] [--max-acceleration A] [--dry-run] "
-               "[--i-have-a-balance-controller]",
+               "[--affect-loop] [--i-have-a-balance-controller]",
                "drive a Unitree G1 over DDS through the safety filter (DDS plugin; docs/g1.md)",
                {{"--model", "DIR", "a model folder (weights/pamor-small)"},
                 {"--prompt", "P", "the first action in words"},
@@ -383,6 +383,8 @@ inline std::vector<CommandSpec> make_table() {
                 {"--max-acceleration", "RAD/S2", "the per-joint acceleration limit, up to " + num(g1d::kMaxAcceleration) +
                                                      " (default 150)"},
                 {"--dry-run", "", "print the first messages it would send (no writer is created) and exit"},
+                {"--affect-loop", "", "close the loop on the executed affect: the commanded valence and arousal become the\n"
+                                      "target the robot's measured motion is steered to (docs/g1.md)"},
                 {"--i-have-a-balance-controller", "", "allow --mode lowcmd on a peer that is not 'pamor sim'"},
                 {"--mode-machine", "N", "the robot type rt/lowstate must report (default 5, the 29-DoF G1 rev 1.0); any other\n"
                                         "is refused, since other G1 variants use the motor slots differently"},
@@ -393,11 +395,12 @@ inline std::vector<CommandSpec> make_table() {
                "  velocity (8 rad/s) and acceleration (150 rad/s^2). No fresh frame for 0.2 s, or rt/lowstate stale\n"
                "  or corrupt for 0.1 s: hold; 0.5 s later: damp (kp -> 0 over 1 s, kd kept; arm_sdk: weight -> 0\n"
                "  over 2 s), then exit. SIGINT, SIGTERM, 'stop' and --duration do the same in order. Safety events\n"
-               "  are printed as they happen, a status line each second. See docs/g1.md.\n"});
+               "  are printed as they happen, a status line each second. Each 400 ms window of the executed motion\n"
+               "  is labelled (valence, arousal) and printed beside the commanded and generated values. See docs/g1.md.\n"});
 
   t.push_back({"sim",
                "pamor sim [--iface NAME] [--domain N] [--band] [--headless | --render OUT.png] [--duration S] [--scene XML] "
-               "[--record EXEC.csv] [--record-commanded CMD.csv] [--record-fps F]",
+               "[--record EXEC.csv] [--record-commanded CMD.csv] [--record-fps F] [--model DIR]",
                "a MuJoCo G1 on the G1's DDS topics, for 'pamor g1' and Unitree SDK programs (MuJoCo and DDS plugins)",
                {{"--iface", "NAME", std::string("the network interface (default ") + sd::kIface + ")"},
                 {"--domain", "N", "the DDS domain (default " + std::to_string(sd::kDomain) + ", as Unitree's simulator)"},
@@ -408,7 +411,9 @@ inline std::vector<CommandSpec> make_table() {
                 {"--scene", "XML", "the MuJoCo scene (default: the vendored G1 scene)"},
                 {"--record", "EXEC.csv", "the executed motion as a motion CSV"},
                 {"--record-commanded", "CMD.csv", "the commanded joint angles, on the executed root, as a motion CSV"},
-                {"--record-fps", "F", "the rate of both recordings (default " + num(sd::kRecordFps) + ")"}},
+                {"--record-fps", "F", "the rate of both recordings (default " + num(sd::kRecordFps) + ")"},
+                {"--model", "DIR", "also print the executed valence and arousal per 400 ms window, with this model's labeller\n"
+                                   "statistics and the simulator's true pelvis position"}},
                "  rt/lowcmd (CRC checked) drives all 29 motors; rt/arm_sdk is blended by its weight (motor_cmd[29].q)\n"
                "  over a standing controller. Each 2 ms physics step publishes rt/lowstate (CRC set, the simulator's\n"
                "  signature in reserve[0]). A rejected command leaves the last good one in force. See docs/g1.md.\n"});

@@ -34,10 +34,21 @@ struct SafeLoopStatus {
 };
 using SafeLoopStatusQueue = SpscQueue<SafeLoopStatus, 8>;
 
+/// Sees every tick from inside the loop, on the control thread (an executed-affect monitor, a
+/// closed loop on it): must not block, allocate or throw.
+class TickObserver {
+ public:
+  virtual ~TickObserver() = default;
+  /// `state`: the robot state that arrived this tick, checked (nullptr: none new). `frame`: the
+  /// Player's frame of this tick.
+  virtual void on_tick(const JointState* state, const StreamFrame& frame, double now) noexcept = 0;
+};
+
 struct SafeLoopOptions {
   double duration_s = 0.0;  ///< then an orderly stop (0: run until stopped)
   double linger_s = 0.2;    ///< keep sending the final (released) command this long before returning
   SafeLoopStatusQueue* status = nullptr;  ///< if set: a snapshot every status_period_s (dropped when full)
+  TickObserver* observer = nullptr;       ///< if set: called every tick
   double status_period_s = 1.0;
 };
 
@@ -70,10 +81,12 @@ SafeLoopResult run_safe_control_loop(P& player, SafetyFilter& safety, RobotLink&
     if (wake > next + 4 * period) next = wake;  // far behind (a stall): resume the schedule from now
     const double now = std::chrono::duration<double>(wake - t0).count();
 
+    const JointState* fresh = nullptr;
     switch (link.poll_state(state)) {
       case StatePoll::fresh:
         safety.on_state(state, now);
         ++r.states_fresh;
+        fresh = &state;
         break;
       case StatePoll::rejected:
         safety.on_bad_state(now);
@@ -83,6 +96,7 @@ SafeLoopResult run_safe_control_loop(P& player, SafetyFilter& safety, RobotLink&
     }
     const StreamFrame& f = player.step();
     safety.on_frame(f, now);
+    if (o.observer) o.observer->on_tick(fresh, f, now);
     for (std::size_t i = 0; i < n_frame_sinks; ++i) frame_sinks[i]->on_frame(f);
     PrimitiveTelemetry t;
     while (player.pop_telemetry(t)) {

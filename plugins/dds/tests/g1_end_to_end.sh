@@ -139,13 +139,17 @@ sim)
   for mode in lowcmd arm_sdk; do
     if [ $mode = arm_sdk ] && [ "${PAMOR_HAVE_RENDER:-0}" = 1 ]; then set -- --render final.png; else set --; fi
     "$PAMOR" sim --domain $DOMAIN --iface lo --band --duration 12 --record exec_$mode.csv \
-      --record-commanded cmd_$mode.csv "$@" > sim.out 2>&1 &
+      --record-commanded cmd_$mode.csv --model "$MODEL" "$@" > sim.out 2>&1 &
     sim=$!
     sleep 1
     g1 --mode $mode --duration 7 > g1.out 2>&1 < /dev/null; rc=$?
     [ $rc -eq 0 ] || fail "pamor g1 --mode $mode on pamor sim exited $rc"
     wait $sim || fail "pamor sim exited $?"
     grep -q "pamor sim" g1.out || fail "g1 did not recognise the simulator"
+    # The executed affect, per 400 ms window: estimated from rt/lowstate by g1, with the true pelvis by sim.
+    ng=$(grep -c "^executed window .* v [-+][01]\.[0-9][0-9] a [-+][01]\.[0-9][0-9] (estimated root)" g1.out)
+    ns=$(grep -c "^executed window .* v [-+][01]\.[0-9][0-9] a [-+][01]\.[0-9][0-9] (true root)" sim.out)
+    [ "$ng" -ge 15 ] && [ "$ns" -ge 20 ] || fail "executed-affect windows: $ng from g1, $ns from sim (expected >= 15, >= 20)"
     line=$(grep "sim stopped" sim.out)
     echo "$mode: $line"
     topic=rt/$mode
