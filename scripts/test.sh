@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
 if [ "${1:-}" = --sanitize ]; then
-  scripts/setup-debian.sh build
+  scripts/setup-debian.sh build dds
   cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DPAMOR_WARNINGS_AS_ERRORS=ON -DPAMOR_TOOL_PRESETS="small;tiny" -DPAMOR_BUILD_PRESETS=OFF -DPAMOR_SANITIZE=address,undefined -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize -j"$jobs"
