@@ -55,26 +55,21 @@ if(PAMOR_BUILD_TESTS)
   target_link_libraries(pamor_dds_g1_peer PRIVATE CycloneDDS::ddsc m)
   pamor_target_warnings(pamor_dds_g1_peer)
 
-  # One ctest test for the whole binary (gtest_discover_tests would run each case outside the
-  # namespace).
-  add_executable(test_dds_channel tests/test_channel.cpp)
-  target_link_libraries(test_dds_channel PRIVATE pamor::dds GTest::gtest_main)
-  target_compile_definitions(test_dds_channel PRIVATE PAMOR_DDS_G1_PEER="$<TARGET_FILE:pamor_dds_g1_peer>")
-  add_dependencies(test_dds_channel pamor_dds_g1_peer)
-  pamor_target_warnings(test_dds_channel)
-  add_test(NAME test_dds_channel COMMAND sh ${PAMOR_NETNS} $<TARGET_FILE:test_dds_channel>)
-  set_tests_properties(test_dds_channel PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS dds
-    ENVIRONMENT "PAMOR_DDS_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/test_channel")
-
-  # The bridge's link with hostile frames, against g1_peer on the wire (one ctest test, in the namespace).
-  add_executable(test_dds_g1_link tests/test_g1_link.cpp)
-  target_link_libraries(test_dds_g1_link PRIVATE pamor::dds GTest::gtest_main)
-  target_compile_definitions(test_dds_g1_link PRIVATE PAMOR_DDS_G1_PEER="$<TARGET_FILE:pamor_dds_g1_peer>")
-  add_dependencies(test_dds_g1_link pamor_dds_g1_peer)
-  pamor_target_warnings(test_dds_g1_link)
-  add_test(NAME test_dds_g1_link COMMAND sh ${PAMOR_NETNS} $<TARGET_FILE:test_dds_g1_link>)
-  set_tests_properties(test_dds_g1_link PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS dds
-    ENVIRONMENT "PAMOR_DDS_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/test_g1_link")
+  # A GoogleTest binary that talks to g1_peer, as one ctest test inside the namespace
+  # (gtest_discover_tests would run each case outside it); its files go to <build>/<subdir>.
+  function(pamor_dds_netns_test name source subdir)
+    add_executable(${name} ${source})
+    target_link_libraries(${name} PRIVATE pamor::dds GTest::gtest_main)
+    target_compile_definitions(${name} PRIVATE PAMOR_DDS_G1_PEER="$<TARGET_FILE:pamor_dds_g1_peer>")
+    add_dependencies(${name} pamor_dds_g1_peer)
+    pamor_target_warnings(${name})
+    add_test(NAME ${name} COMMAND sh ${PAMOR_NETNS} $<TARGET_FILE:${name}>)
+    set_tests_properties(${name} PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS dds
+      ENVIRONMENT "PAMOR_DDS_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/${subdir}")
+  endfunction()
+  pamor_dds_netns_test(test_dds_channel tests/test_channel.cpp test_channel)
+  # The bridge's link with hostile frames, against g1_peer on the wire.
+  pamor_dds_netns_test(test_dds_g1_link tests/test_g1_link.cpp test_g1_link)
 
   # `pamor g1` end to end against g1_peer and `pamor sim` (tests/g1_end_to_end.sh has the
   # scenarios; sim needs the MuJoCo plugin). One at a time: each holds a 50 or 500 Hz loop.

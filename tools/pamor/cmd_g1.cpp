@@ -121,7 +121,7 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
   opt.seed = std::uint64_t(args.get_int("--seed", gd::kSeed, 0, gd::kMaxSeed));
   opt.generator.threads = args.get_size("--threads", gd::kThreads, 1, kMaxThreads);
 
-  std::unique_ptr<runtime::Player<Preset>> player = runtime::Player<Preset>::load(s.model, opt);
+  // The robot first: a missing or wrong robot is refused before the model is loaded.
   dds::G1LinkOptions lo;
   lo.domain = s.domain;
   lo.mode = s.mode;
@@ -152,9 +152,10 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
     std::printf("note: a real run would refuse: %s\n", why.c_str());
   }
 
+  std::unique_ptr<runtime::Player<Preset>> player = runtime::Player<Preset>::load(s.model, opt);
   runtime::SafetyConfig sc = runtime::default_safety_config(s.mode, s.rate);
-  if (s.max_velocity > 0) sc.max_velocity = s.max_velocity;
-  if (s.max_acceleration > 0) sc.max_acceleration = s.max_acceleration;
+  sc.max_velocity = s.max_velocity;
+  sc.max_acceleration = s.max_acceleration;
   runtime::SafetyFilter safety(sc);
   if (s.dry_run) {
     if (have_state)
@@ -199,9 +200,9 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
   sigaction(SIGINT, &sa, nullptr);
   sigaction(SIGTERM, &sa, nullptr);
 
-  std::printf("g1: %s on %s at %s Hz, %s; robot at mode_machine %u%s; start ramp %s s\n", dds::command_topic(s.mode), where.c_str(),
+  std::printf("g1: %s on %s at %s Hz, %s; robot at mode_machine %u%s; start ramp >= %s s\n", dds::command_topic(s.mode), where.c_str(),
               number_text(s.rate).c_str(), s.model.c_str(), unsigned(state.mode_machine), link.peer_is_simulator() ? " (pamor sim)" : "",
-              number_text(std::max(safety.config().start_ramp_s, 0.0)).c_str());
+              number_text(safety.config().start_ramp_s).c_str());
   std::fflush(stdout);
   stdin_commands.start();
 #if defined(PAMOR_HAVE_LCM)

@@ -537,14 +537,7 @@ std::uint64_t run_control_loop(P& player, FrameSink* const* frame_sinks, std::si
     const StreamFrame& f = player.step();
     ++frames;
     for (std::size_t i = 0; i < n_frame_sinks; ++i) frame_sinks[i]->on_frame(f);
-    PrimitiveTelemetry t;
-    while (player.pop_telemetry(t)) {
-      const PlayerStatus s = player.status();
-      for (std::size_t i = 0; i < n_status_sinks; ++i) {
-        status_sinks[i]->on_primitive(t);
-        status_sinks[i]->on_status(s);
-      }
-    }
+    forward_telemetry(player, status_sinks, n_status_sinks);
   }
   return frames;
 }

@@ -98,14 +98,7 @@ SafeLoopResult run_safe_control_loop(P& player, SafetyFilter& safety, RobotLink&
     safety.on_frame(f, now);
     if (o.observer) o.observer->on_tick(fresh, f, now);
     for (std::size_t i = 0; i < n_frame_sinks; ++i) frame_sinks[i]->on_frame(f);
-    PrimitiveTelemetry t;
-    while (player.pop_telemetry(t)) {
-      const PlayerStatus s = player.status();
-      for (std::size_t i = 0; i < n_status_sinks; ++i) {
-        status_sinks[i]->on_primitive(t);
-        status_sinks[i]->on_status(s);
-      }
-    }
+    forward_telemetry(player, status_sinks, n_status_sinks);
     const bool time_up = o.duration_s > 0.0 && now >= o.duration_s;
     if (!stop_sent && (stop.load(std::memory_order_acquire) || time_up || player.finished())) {
       safety.request_stop(now);

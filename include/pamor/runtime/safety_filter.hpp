@@ -234,9 +234,9 @@ class SafetyFilter {
   bool pop_event(SafetyEvent& e) noexcept { return events_.pop(e); }
 
  private:
-  double weight_release_s() const noexcept {
-    return c_.mode == CommandMode::arm_sdk ? std::max(1.0, c_.weight_ramp_s) : 0.0;
-  }
+  // The arm-SDK weight ramp, never under 1 s (a faster hand-over jolts the arms).
+  double weight_ramp_s() const noexcept { return std::max(1.0, c_.weight_ramp_s); }
+  double weight_release_s() const noexcept { return c_.mode == CommandMode::arm_sdk ? weight_ramp_s() : 0.0; }
 
   void begin(double now) noexcept {
     for (std::size_t i = 0; i < g1::kNumJoints; ++i) {
@@ -263,7 +263,7 @@ class SafetyFilter {
   void resume(double now) noexcept {
     if (resume_state_ == SafetyState::engaging) {
       enter(SafetyState::engaging, now);
-      since_ = now - double(weight_) * std::max(1.0, c_.weight_ramp_s);
+      since_ = now - double(weight_) * weight_ramp_s();
       return;
     }
     plan_ramp();
@@ -291,7 +291,7 @@ class SafetyFilter {
       case SafetyState::waiting: goal = q_; break;
       case SafetyState::engaging: {
         goal = start_;
-        weight_ = float(std::min(1.0, t / std::max(1.0, c_.weight_ramp_s)));
+        weight_ = float(std::min(1.0, t / weight_ramp_s()));
         if (weight_ >= 1.0f) enter(SafetyState::starting, now);
         break;
       }

@@ -26,4 +26,17 @@ class StatusSink {
   virtual void on_status(const PlayerStatus& s) noexcept = 0;
 };
 
+/// Hands each primitive's telemetry the player has queued, and a status after it, to the sinks
+/// (control thread; what run_control_loop and run_safe_control_loop do every tick).
+template <class P> void forward_telemetry(P& player, StatusSink* const* sinks, std::size_t n) noexcept {
+  PrimitiveTelemetry t;
+  while (player.pop_telemetry(t)) {
+    const PlayerStatus s = player.status();
+    for (std::size_t i = 0; i < n; ++i) {
+      sinks[i]->on_primitive(t);
+      sinks[i]->on_status(s);
+    }
+  }
+}
+
 }  // namespace pamor::runtime

@@ -73,27 +73,25 @@ arm_sdk_signal)
   check --mode arm_sdk --rate 50 --initial 0.15 --fault signal --fault-at "$(since "$t0" "$ts")"
   ;;
 refuse_lowcmd)
-  "$PEER" --domain $DOMAIN --iface lo --duration 8 --log peer.csv > peer.out 2>&1 &
-  peer=$!
-  sleep 0.3
-  g1 --mode lowcmd > g1.out 2>&1 < /dev/null; rc=$?
-  [ $rc -ne 0 ] || fail "pamor g1 --mode lowcmd started on a peer that is not the simulator"
-  grep -q "refusing to start" g1.out || fail "no refusal message"
-  kill -TERM $peer; wait $peer
-  n=$(($(wc -l < peer.csv) - 1))
-  [ "$n" -eq 0 ] || fail "the peer received $n messages"
-  echo "ok: refused ($(grep -o 'refusing to start[^;]*' g1.out)); nothing sent"
+  # refused MODE WHY MESSAGE PEER_OPTIONS...: pamor g1 --mode MODE must exit non-zero with MESSAGE
+  # and send the peer nothing.
+  refused() {
+    mode=$1 why=$2 message=$3
+    shift 3
+    "$PEER" --domain $DOMAIN --iface lo --duration 8 --log peer.csv "$@" > peer.out 2>&1 &
+    peer=$!
+    sleep 0.3
+    g1 --mode $mode > g1.out 2>&1 < /dev/null; rc=$?
+    [ $rc -ne 0 ] || fail "pamor g1 --mode $mode started on $why"
+    grep -q "$message" g1.out || fail "no refusal saying '$message'"
+    kill -TERM $peer; wait $peer
+    n=$(($(wc -l < peer.csv) - 1))
+    [ "$n" -eq 0 ] || fail "the peer received $n messages"
+    echo "ok: $why refused ($(grep -o 'refusing to start[^;(]*' g1.out)); nothing sent"
+  }
+  refused lowcmd "lowcmd on a peer that is not the simulator" "refusing to start"
   # A G1 of another type (the 23-DoF robot, mode_machine 4): refused in either mode.
-  "$PEER" --domain $DOMAIN --iface lo --duration 8 --log peer23.csv --simulator --mode-machine 4 > peer.out 2>&1 &
-  peer=$!
-  sleep 0.3
-  g1 --mode arm_sdk > g1.out 2>&1 < /dev/null; rc=$?
-  [ $rc -ne 0 ] || fail "pamor g1 started on a robot with mode_machine 4"
-  grep -q "reports mode_machine 4" g1.out || fail "no refusal naming the mode_machine"
-  kill -TERM $peer; wait $peer
-  n=$(($(wc -l < peer23.csv) - 1))
-  [ "$n" -eq 0 ] || fail "the peer received $n messages"
-  echo "ok: a 23-DoF G1 (mode_machine 4) refused; nothing sent"
+  refused arm_sdk "a 23-DoF G1 (mode_machine 4)" "reports mode_machine 4" --simulator --mode-machine 4
   ;;
 lowcmd_stale | lowcmd_bad_crc)
   opt=--stale-after; fault=stale
