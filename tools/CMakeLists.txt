@@ -39,9 +39,9 @@ target_compile_definitions(pamor PRIVATE PAMOR_TOOL_PRESETS_TEXT="${_pamor_tool_
 if(TARGET pamor_generator_presets)
   target_link_libraries(pamor PRIVATE pamor::generator_presets)
 endif()
-# check/render need the MuJoCo plugin (render also its GL back end); without it they say so.
+# check/affect-sim/render need the MuJoCo plugin (render also its GL back end); without it they say so.
 if(TARGET pamor_mujoco)
-  target_sources(pamor PRIVATE pamor/cmd_check.cpp)
+  target_sources(pamor PRIVATE pamor/cmd_check.cpp pamor/cmd_affect_sim.cpp)
   target_link_libraries(pamor PRIVATE pamor::mujoco)
   target_compile_definitions(pamor PRIVATE PAMOR_HAVE_MUJOCO=1)
 endif()

@@ -39,7 +39,8 @@ if(PAMOR_BUILD_TESTS)
   # pamor check / render: the tool is defined after the plugins, so refer to it by generator expression.
   if(PAMOR_BUILD_TOOLS)
     pamor_add_test(test_mujoco_cli tests/test_cli_mujoco.cpp LIBRARIES pamor::mujoco)
-    target_compile_definitions(test_mujoco_cli PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>")
+    target_compile_definitions(test_mujoco_cli PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>"
+                               PAMOR_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/weights/pamor-small")
     if(TARGET pamor_mujoco_render)
       target_link_libraries(test_mujoco_cli PRIVATE pamor::mujoco_render)
       target_compile_definitions(test_mujoco_cli PRIVATE PAMOR_TEST_RENDER=1)

@@ -4,6 +4,7 @@
 // winding up, answering at once when the target comes back.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <deque>
 #include <limits>
@@ -46,17 +47,36 @@ TEST(AffectLoop, ConvergesAndSettlesAStepOnALaggingScaledPlant) {
   EXPECT_NEAR(loop.command(), (0.5 - 0.15) / 0.6, 0.02);
 }
 
-TEST(AffectLoop, StableAtTwiceTheGain) {
-  Plant p(2.0, -0.1);
-  AffectAxisLoop loop;
-  loop.set_target(0.4);
-  double late_error = 0;
-  for (int k = 0; k < 80; ++k) {
+// The largest |target - executed| over the last `tail` of `steps` windows of the loop on plant p.
+double late_error(Plant p, const pamor::runtime::AffectLoopGains& g, double target, int steps, int tail) {
+  AffectAxisLoop loop(g);
+  loop.set_target(target);
+  double late = 0;
+  for (int k = 0; k < steps; ++k) {
     const double x = p.executed();
     p.pipe.push_back(loop.update(x));
-    if (k >= 60) late_error = std::max(late_error, std::fabs(0.4 - x));
+    if (k >= steps - tail) late = std::max(late, std::fabs(target - x));
   }
-  EXPECT_LT(late_error, 0.02);
+  return late;
+}
+
+TEST(AffectLoop, StableAtTwiceTheGain) { EXPECT_LT(late_error(Plant(2.0, -0.1), {}, 0.4, 80, 20), 0.02); }
+
+// The margin docs/closed-loop.md states: at a delay of 3 windows the default gains still settle at a
+// plant gain of 2 (limit ~2.2), while kp 0.2, ki 0.4 no longer settle at 1.3 (limit ~1.1).
+double late_error_at(double gain, int delay, const pamor::runtime::AffectLoopGains& g) {
+  Plant p(gain, 0.0);
+  p.delay = delay;
+  return late_error(p, g, 0.3, 200, 40);
+}
+
+TEST(AffectLoop, TheDefaultGainsKeepTheirMarginAtThreeWindowsDelay) {
+  EXPECT_LT(late_error_at(2.0, 3, {}), 0.05);
+  EXPECT_LT(late_error_at(2.8, 2, {}), 0.05);
+  pamor::runtime::AffectLoopGains stiff;
+  stiff.kp = 0.2, stiff.ki = 0.4;
+  EXPECT_LT(late_error_at(1.0, 3, stiff), 0.05);
+  EXPECT_GT(late_error_at(1.3, 3, stiff), 0.05);  // rings: the margin the default keeps
 }
 
 TEST(AffectLoop, AnUnreachableTargetSaturatesWithoutWindup) {

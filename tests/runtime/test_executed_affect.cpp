@@ -2,7 +2,11 @@
 // forwards every command as it is and reports each window; closed loop it keeps the operator's
 // valence and arousal as the target, forwards the rest (a prompt, a stop), and sends the loop's
 // command once per window. Fed a vendored clip as the robot's states; the Player's side is a
-// command queue the test reads.
+// command queue the test reads. With the loop closed and a true root given, the control thread's
+// side allocates nothing.
+#define EIGEN_RUNTIME_NO_MALLOC
+#include "../support/counting_allocator.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -25,7 +29,7 @@ struct Rig {
   CommandPort player_port{&to_player, &dropped};
 
   // Plays the clip's first `n` frames as robot states at 60 Hz through the tap.
-  void play(ExecutedAffectTap& tap, std::size_t n, std::vector<ExecutedAffectReport>& reports) {
+  void play(ExecutedAffectTap& tap, std::size_t n, std::vector<ExecutedAffectReport>& reports, double* root = nullptr) {
     StreamFrame f;
     f.valence = 0.25f, f.arousal = -0.5f, f.valence_measured = 0.2f, f.arousal_measured = -0.4f;
     for (std::size_t k = 0; k < n && k < clip.frames.size(); ++k) {
@@ -33,9 +37,12 @@ struct Rig {
       const Pose& p = clip.frames[k];
       for (std::size_t i = 0; i < g1::kNumJoints; ++i) s.q[i] = float(p.q[i]);
       s.imu_quat_wxyz = {float(p.root_rot.w()), float(p.root_rot.x()), float(p.root_rot.y()), float(p.root_rot.z())};
+      if (root) root[0] = p.root_pos.x(), root[1] = p.root_pos.y(), root[2] = p.root_pos.z();
       tap.on_tick(&s, f, double(k) / 60.0);
       ExecutedAffectReport r;
-      while (tap.pop_report(r)) reports.push_back(r);
+      while (tap.pop_report(r)) {
+        if (reports.size() < reports.capacity()) reports.push_back(r);
+      }
     }
   }
   std::vector<Command> drained() {
@@ -52,6 +59,7 @@ TEST(ExecutedAffectTap, OpenLoopForwardsCommandsAndReportsEachWindow) {
   CommandPort op = tap.source_port(0);
   ASSERT_TRUE(op.send(Command::affect(0.7f, 0.1f)));
   std::vector<ExecutedAffectReport> reports;
+  reports.reserve(64);
   rig.play(tap, 200, reports);  // 3.3 s: 8 windows
   const auto sent = rig.drained();
   ASSERT_EQ(sent.size(), 1u);  // the operator's command, as it was, and nothing of the tap's own
@@ -75,6 +83,7 @@ TEST(ExecutedAffectTap, ClosedLoopTakesTheAffectAsTargetAndSendsOneCommandAWindo
   ASSERT_TRUE(op.send(c));
   ASSERT_TRUE(op.send(Command::affect(0.3f, 0.0f)));  // only a new target: nothing to forward
   std::vector<ExecutedAffectReport> reports;
+  reports.reserve(64);
   rig.play(tap, 200, reports);
   const auto sent = rig.drained();
   ASSERT_EQ(reports.size(), 8u);
@@ -107,6 +116,38 @@ TEST(ExecutedAffectTap, ClosedLoopTakesTheAffectAsTargetAndSendsOneCommandAWindo
     ++checked;
   }
   EXPECT_GE(checked, 3u);
+}
+
+TEST(ExecutedAffectTap, ClosedLoopWithTheTrueRootAllocatesNothingOnTheControlThread) {
+  Rig rig;
+  ExecutedAffectTap tap(rig.stats, rig.player_port, true, 0.4f, 0.2f);
+  double root[3] = {0, 0, 0};
+  tap.use_true_root(root);
+  std::vector<ExecutedAffectReport> reports;
+  reports.reserve(64);
+  std::size_t commands = 0;
+  const long before = pamor::test::g_allocations.load();
+  {
+    // The whole clip (7.4 s, 18 windows), the player's side drained as the Player would.
+    StreamFrame f;
+    for (std::size_t k = 0; k < rig.clip.frames.size(); ++k) {
+      JointState s;
+      const Pose& p = rig.clip.frames[k];
+      for (std::size_t i = 0; i < g1::kNumJoints; ++i) s.q[i] = float(p.q[i]);
+      s.imu_quat_wxyz = {float(p.root_rot.w()), float(p.root_rot.x()), float(p.root_rot.y()), float(p.root_rot.z())};
+      root[0] = p.root_pos.x(), root[1] = p.root_pos.y(), root[2] = p.root_pos.z();
+      tap.on_tick(&s, f, double(k) / 60.0);
+      ExecutedAffectReport r;
+      while (tap.pop_report(r))
+        if (reports.size() < reports.capacity()) reports.push_back(r);
+      Command c;
+      while (rig.to_player.pop(c)) ++commands;
+    }
+  }
+  EXPECT_EQ(pamor::test::g_allocations.load(), before);
+  ASSERT_GE(reports.size(), 17u);
+  EXPECT_EQ(commands, reports.size());  // one loop command a window
+  for (const auto& r : reports) EXPECT_EQ(r.executed.root, RootSource::ground_truth);
 }
 
 }  // namespace

@@ -134,6 +134,35 @@ TEST(Player, CommandsTakeEffectAtABoundaryAndTheFrameSaysWhere) {
   EXPECT_EQ(newest.last_command_utime, 1234u);
 }
 
+TEST(Player, SteppedFasterThanRealTimeItMissesNothingIfTheCallerWaitsWhileGenerating) {
+  // Simulated time (pamor affect-sim): 500 Hz frames as fast as the CPU allows. Waiting while
+  // generating() holds gives every primitive in time; not waiting starves the stream.
+  for (const bool wait : {true, false}) {
+    auto player = Player::load(PAMOR_SHIPPED_MODEL, options(500.0));
+    player->start();
+    bool asked = false;
+    for (int i = 0; i < 2000; ++i) {  // 4 s of stream: 10 primitives
+      const runtime::StreamFrame& f = player->step();
+      if (wait) {
+        ASSERT_EQ(f.state, runtime::StreamState::playing) << i;
+      }
+      asked |= player->generating();
+      const auto t0 = std::chrono::steady_clock::now();
+      while (wait && player->generating()) {
+        ASSERT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(30));
+        std::this_thread::yield();
+      }
+    }
+    EXPECT_TRUE(asked);
+    if (wait) {
+      EXPECT_EQ(player->status().deadline_misses, 0u);
+      EXPECT_GE(player->status().primitives, 10u);
+    } else {
+      EXPECT_GT(player->status().deadline_misses, 0u);
+    }
+  }
+}
+
 TEST(Player, HoldRampsToRestResumePlaysOnStopFinishes) {
   auto player = Player::load(PAMOR_SHIPPED_MODEL, options(50.0));
   runtime::CommandPort port = player->open_port();

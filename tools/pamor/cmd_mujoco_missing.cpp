@@ -12,6 +12,14 @@ int cmd_check(int, char**) {
 }
 #endif
 
+#if !defined(PAMOR_HAVE_MUJOCO)
+int cmd_affect_sim(int, char**) {
+  std::fprintf(stderr,
+               "pamor affect-sim: this build has no MuJoCo plugin (install libmujoco-dev and rebuild with PAMOR_WITH_MUJOCO=ON)\n");
+  return 2;
+}
+#endif
+
 #if !defined(PAMOR_HAVE_MUJOCO_RENDER)
 int cmd_render(int, char**) {
   std::fprintf(stderr,

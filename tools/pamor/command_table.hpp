@@ -10,6 +10,7 @@
 
 #include "args.hpp"
 #include "pamor/retarget/quality.hpp"
+#include "pamor/runtime/affect_loop.hpp"
 
 namespace pamor::cli {
 
@@ -417,6 +418,35 @@ inline std::vector<CommandSpec> make_table() {
                "  rt/lowcmd (CRC checked) drives all 29 motors; rt/arm_sdk is blended by its weight (motor_cmd[29].q)\n"
                "  over a standing controller. Each 2 ms physics step publishes rt/lowstate (CRC set, the simulator's\n"
                "  signature in reserve[0]). A rejected command leaves the last good one in force. See docs/g1.md.\n"});
+
+  t.push_back({"affect-sim",
+               "pamor affect-sim --model DIR --prompt TEXT [--valence V] [--arousal A] [--schedule T:V,A;...] [--duration S] "
+               "[--affect-loop] [--loop-kp K] [--loop-ki K] [--root follow|fixed] [--measure-root true|estimated] [--kp-scale X] "
+               "[--rate HZ] [--seed N] [--threads N] [--scene XML] [--csv OUT.csv]",
+               "the robot bridge and a simulated G1 in one process, faster than real time: executed affect, open or closed loop "
+               "(MuJoCo plugin)",
+               {{"--model", "DIR", "the model folder"},
+                {"--prompt", "TEXT", "the action"},
+                {"--valence", "V", "the first target valence in [-1, 1] (default 0)"},
+                {"--arousal", "A", "the first target arousal in [-1, 1] (default 0)"},
+                {"--schedule", "T:V,A;...", "new targets at simulated times T (s), e.g. '6:0.6,-0.3;12:-0.6,0.6'"},
+                {"--duration", "S", "simulated seconds, then the safety filter's orderly stop (default 20)"},
+                {"--affect-loop", "", "close the loop: the generator is told what makes the executed affect reach the target"},
+                {"--loop-kp", "K", "the loop's proportional gain (default " + num(runtime::AffectLoopGains{}.kp) + ")"},
+                {"--loop-ki", "K", "the loop's integral gain per window (default " + num(runtime::AffectLoopGains{}.ki) + ")"},
+                {"--root", "follow|fixed", "the band pulls the pelvis along the generated root (follow, the default) or holds it "
+                                           "at the stand pose (fixed, as 'pamor sim --band')"},
+                {"--measure-root", "true|estimated", "the monitor's pelvis position: the simulator's (default) or its own estimate"},
+                {"--kp-scale", "X", "multiply the tracking stiffness kp of every joint (kd unchanged; default 1)"},
+                {"--rate", "HZ", "the control rate, dividing the physics' 500 Hz (default 500, as rt/lowcmd)"},
+                {"--seed", "N", "the generator's seed (default " + std::to_string(generate_defaults::kSeed) + ")"},
+                {"--threads", "N", "the generator's threads (default " + std::to_string(generate_defaults::kThreads) + ")"},
+                {"--scene", "XML", "the MuJoCo scene (default: the vendored G1 scene)"},
+                {"--csv", "OUT.csv", "one row per 400 ms window: target, commanded, generated, executed, the loop, safety counters"}},
+               "  The Player, safety filter, control loop and executed-affect tap of 'pamor g1', with the simulated G1\n"
+               "  (rt/lowcmd semantics, the elastic band carrying its weight) in the same process instead of DDS. The\n"
+               "  control loop waits for every primitive the stream asks for, so simulated time runs as fast as the\n"
+               "  machine allows and the result does not depend on its speed. See docs/closed-loop.md.\n"});
   return t;
 }
 

@@ -18,6 +18,7 @@ int cmd_retarget(int argc, char** argv);
 // they report that and return 2 (cmd_mujoco_missing.cpp).
 int cmd_check(int argc, char** argv);
 int cmd_render(int argc, char** argv);
+int cmd_affect_sim(int argc, char** argv);
 // LCM plugin commands; in a build without the plugin they report that and return 2
 // (cmd_lcm_missing.cpp).
 int cmd_send(int argc, char** argv);

@@ -10,11 +10,13 @@
 // conditional integration (and a bound on i) is the anti-windup: with an unreachable target the
 // command sits at its limit, the integral stops growing, and when the target comes back into reach
 // the loop answers within a window or two instead of unwinding a stored error.
-// Gains: the plant is a gain g (executed / commanded) and a delay of about two windows (a command
-// takes effect at the next primitive boundary and is then measured over a window). kp = 0.1 and
-// ki = 0.2 keep that loop stable for g up to 2 and settle a step to within 0.1 in about 5 windows
-// for g around 0.5-0.7; larger gains would settle faster at g ~ 0.5 but ring or diverge at g ~ 1.5-2
-// (checked with such plants in tests/runtime/test_affect_loop.cpp).
+// Gains, from the measured plant (docs/closed-loop.md): a gain g (executed / commanded) of 0.3-1.2
+// and a delay of 2-3 windows (a command takes effect at the next primitive boundary at least the
+// player's lead ahead, the generator's history carries the old affect a little longer, and the
+// result is measured over a window). kp = 0.1 and ki = 0.2 stay stable up to g = 2.2 at a delay of
+// 3 windows (3.0 at 2), about 1.8 x the largest gain measured, and settle a step within 4-5 windows
+// in simulation. kp 0.2, ki 0.4 track a little tighter there but lose stability from g = 1.1 at a
+// delay of 3 (tests/runtime/test_affect_loop.cpp has such plants).
 // Real-time: plain arithmetic, no allocation.
 #pragma once
 

@@ -49,12 +49,16 @@ class ExecutedAffectTap final : public TickObserver {
   /// A port for operator source i (0 .. kSources-1), each with one producer thread of its own.
   CommandPort source_port(std::size_t i) noexcept { return CommandPort(&sources_[i], &dropped_); }
 
+  /// Where a simulator knows the pelvis position: a 3-double array (x, y, z, m) it keeps current,
+  /// read at every tick instead of the estimate (nullptr: estimate it; before the first tick).
+  void use_true_root(const double* xyz) noexcept { true_root_ = xyz; }
+
   void on_tick(const JointState* state, const StreamFrame& f, double now) noexcept override {
     for (CommandQueue& q : sources_) {
       Command c;
       while (q.pop(c)) route(c);
     }
-    if (state) monitor_.on_state(*state, now);
+    if (state) monitor_.on_state(*state, now, true_root_);
     ExecutedAffect e;
     while (monitor_.pop(e)) {
       ExecutedAffectReport r;
@@ -90,6 +94,7 @@ class ExecutedAffectTap final : public TickObserver {
   }
 
   AffectMonitor monitor_;
+  const double* true_root_ = nullptr;
   CommandPort player_;
   bool closed_;
   AffectLoop loop_;

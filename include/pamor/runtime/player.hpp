@@ -179,6 +179,14 @@ template <class Preset> class Player {
   /// Frames that would have had a non-finite value and repeated the previous one instead.
   std::uint64_t non_finite_frames() const noexcept { return non_finite_; }
 
+  /// The stream has asked for its next primitive and the generation thread has not handed it over
+  /// yet. A caller that steps the player on simulated time, faster than real time, waits while this
+  /// holds, so the primitive is there in time as it would be in real time (control thread). A held,
+  /// stopped or paused player never fulfils it: wait with a timeout.
+  bool generating() const noexcept {
+    return want_.load(std::memory_order_acquire) > adopted_ && !slots_[adopted_ % 2].ready.load(std::memory_order_acquire);
+  }
+
   /// Fault injection, for testing what a robot bridge does when the generator stalls: while paused
   /// the generation thread generates nothing, so the stream runs out and starves. Any thread.
   void pause_generation(bool paused) noexcept { paused_.store(paused, std::memory_order_release); }

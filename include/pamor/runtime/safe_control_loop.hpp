@@ -52,73 +52,109 @@ struct SafeLoopOptions {
   double status_period_s = 1.0;
 };
 
-/// Runs until the safety filter has stopped. `frame_sinks` see every frame the Player emits (to log
-/// what was asked); `status_sinks` get each primitive's telemetry and a player status.
+/// One tick of a robot bridge at a time, on whatever clock the caller keeps: run_safe_control_loop
+/// below paces it by the wall clock; a simulation in the same process (pamor affect-sim) steps it on
+/// simulated time, as fast as it can. `frame_sinks` see every frame the Player emits (to log what was
+/// asked); `status_sinks` get each primitive's telemetry and a player status.
+template <class P> class SafeControlLoop {
+ public:
+  SafeControlLoop(P& player, SafetyFilter& safety, RobotLink& link, const SafeLoopOptions& o, FrameSink* const* frame_sinks = nullptr,
+                  std::size_t n_frame_sinks = 0, StatusSink* const* status_sinks = nullptr, std::size_t n_status_sinks = 0)
+      : player_(player), safety_(safety), link_(link), o_(o), frame_sinks_(frame_sinks), n_frame_sinks_(n_frame_sinks),
+        status_sinks_(status_sinks), n_status_sinks_(n_status_sinks) {
+    if (std::fabs(player.rate_hz() - safety.config().rate_hz) > 1e-9)
+      throw Error("the player runs at " + std::to_string(player.rate_hz()) + " Hz but the safety filter at " +
+                  std::to_string(safety.config().rate_hz) + " Hz");
+  }
+
+  /// One tick at `now` (s from the loop's start, increasing). `stop`: an orderly stop is asked for.
+  /// False once the filter has stopped and the final command has been sent for linger_s.
+  bool tick(double now, bool stop) noexcept {
+    const JointState* fresh = nullptr;
+    switch (link_.poll_state(state_)) {
+      case StatePoll::fresh:
+        safety_.on_state(state_, now);
+        ++r_.states_fresh;
+        fresh = &state_;
+        break;
+      case StatePoll::rejected:
+        safety_.on_bad_state(now);
+        ++r_.states_rejected;
+        break;
+      case StatePoll::none: break;
+    }
+    const StreamFrame& f = player_.step();
+    safety_.on_frame(f, now);
+    if (o_.observer) o_.observer->on_tick(fresh, f, now);
+    for (std::size_t i = 0; i < n_frame_sinks_; ++i) frame_sinks_[i]->on_frame(f);
+    forward_telemetry(player_, status_sinks_, n_status_sinks_);
+    const bool time_up = o_.duration_s > 0.0 && now >= o_.duration_s;
+    if (!stop_sent_ && (stop || time_up || player_.finished())) {
+      safety_.request_stop(now);
+      stop_sent_ = true;
+    }
+    if (const JointCommand* c = safety_.tick(now)) {
+      link_.send(*c);
+      ++r_.commands_sent;
+    }
+    ++r_.ticks;
+    if (o_.status && now >= status_at_) {
+      status_at_ = now + o_.status_period_s;
+      o_.status->push(SafeLoopStatus{now, safety_.state(), safety_.counters(), r_});
+    }
+    if (safety_.finished()) {
+      if (stopped_at_ < 0.0) stopped_at_ = now;
+      if (now - stopped_at_ >= o_.linger_s) return false;
+    }
+    return true;
+  }
+
+  /// A tick started `late_ms` after its time (the caller's clock); `late` if that counts as late.
+  void note_lateness(double late_ms, bool late) noexcept {
+    if (late) ++r_.late_ticks;
+    if (late_ms > r_.max_lateness_ms) r_.max_lateness_ms = late_ms;
+  }
+  const SafeLoopResult& result() const noexcept { return r_; }
+
+ private:
+  P& player_;
+  SafetyFilter& safety_;
+  RobotLink& link_;
+  SafeLoopOptions o_;
+  FrameSink* const* frame_sinks_;
+  std::size_t n_frame_sinks_;
+  StatusSink* const* status_sinks_;
+  std::size_t n_status_sinks_;
+  SafeLoopResult r_;
+  JointState state_;
+  double stopped_at_ = -1.0, status_at_ = 0.0;
+  bool stop_sent_ = false;
+};
+
+/// Runs a SafeControlLoop at the player's rate on this thread (steady_clock, sleep_until) until the
+/// safety filter has stopped.
 template <class P>
 SafeLoopResult run_safe_control_loop(P& player, SafetyFilter& safety, RobotLink& link, const std::atomic<bool>& stop,
                                      const SafeLoopOptions& o, FrameSink* const* frame_sinks = nullptr,
                                      std::size_t n_frame_sinks = 0, StatusSink* const* status_sinks = nullptr,
                                      std::size_t n_status_sinks = 0) {
-  if (std::fabs(player.rate_hz() - safety.config().rate_hz) > 1e-9)
-    throw Error("the player runs at " + std::to_string(player.rate_hz()) + " Hz but the safety filter at " +
-                std::to_string(safety.config().rate_hz) + " Hz");
+  SafeControlLoop<P> loop(player, safety, link, o, frame_sinks, n_frame_sinks, status_sinks, n_status_sinks);
   using Clock = std::chrono::steady_clock;
   const double rate = player.rate_hz();
   const auto period = std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(1.0 / rate));
   const auto t0 = Clock::now();
   auto next = t0;
-  SafeLoopResult r;
-  double stopped_at = -1.0, status_at = 0.0;
-  bool stop_sent = false;
-  JointState state;
   for (;;) {
     std::this_thread::sleep_until(next);
     const auto wake = Clock::now();
     const double late_ms = std::chrono::duration<double, std::milli>(wake - next).count();
-    if (late_ms > 500.0 / rate) ++r.late_ticks;
-    if (late_ms > r.max_lateness_ms) r.max_lateness_ms = late_ms;
+    loop.note_lateness(late_ms, late_ms > 500.0 / rate);
     next += period;
     if (wake > next + 4 * period) next = wake;  // far behind (a stall): resume the schedule from now
     const double now = std::chrono::duration<double>(wake - t0).count();
-
-    const JointState* fresh = nullptr;
-    switch (link.poll_state(state)) {
-      case StatePoll::fresh:
-        safety.on_state(state, now);
-        ++r.states_fresh;
-        fresh = &state;
-        break;
-      case StatePoll::rejected:
-        safety.on_bad_state(now);
-        ++r.states_rejected;
-        break;
-      case StatePoll::none: break;
-    }
-    const StreamFrame& f = player.step();
-    safety.on_frame(f, now);
-    if (o.observer) o.observer->on_tick(fresh, f, now);
-    for (std::size_t i = 0; i < n_frame_sinks; ++i) frame_sinks[i]->on_frame(f);
-    forward_telemetry(player, status_sinks, n_status_sinks);
-    const bool time_up = o.duration_s > 0.0 && now >= o.duration_s;
-    if (!stop_sent && (stop.load(std::memory_order_acquire) || time_up || player.finished())) {
-      safety.request_stop(now);
-      stop_sent = true;
-    }
-    if (const JointCommand* c = safety.tick(now)) {
-      link.send(*c);
-      ++r.commands_sent;
-    }
-    ++r.ticks;
-    if (o.status && now >= status_at) {
-      status_at = now + o.status_period_s;
-      o.status->push(SafeLoopStatus{now, safety.state(), safety.counters(), r});
-    }
-    if (safety.finished()) {
-      if (stopped_at < 0.0) stopped_at = now;
-      if (now - stopped_at >= o.linger_s) break;
-    }
+    if (!loop.tick(now, stop.load(std::memory_order_acquire))) break;
   }
-  return r;
+  return loop.result();
 }
 
 }  // namespace pamor::runtime

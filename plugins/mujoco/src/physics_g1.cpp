@@ -152,6 +152,18 @@ void PhysicsG1::set_arm_sdk(const runtime::JointCommand& c) {
 
 void PhysicsG1::release() { mode_ = Mode::standing; }
 
+void PhysicsG1::set_band_anchor(const double pos[3], const double quat_wxyz[4]) {
+  if (!options_.band) return;
+  mjtNum q[4] = {quat_wxyz[0], quat_wxyz[1], quat_wxyz[2], quat_wxyz[3]};
+  bool finite = true;
+  for (int k = 0; k < 3; ++k) finite = finite && std::isfinite(pos[k]);
+  for (int k = 0; k < 4; ++k) finite = finite && std::isfinite(q[k]);
+  if (!finite || mju_norm(q, 4) < 1e-9) return;  // a bad reference leaves the anchor where it was
+  mju_normalize4(q);
+  for (int k = 0; k < 3; ++k) anchor_pos_[k] = pos[k];
+  mju_copy4(anchor_quat_, q);
+}
+
 void PhysicsG1::apply_band() {
   mjtNum* f = d_->qfrc_applied + root_dof_;
   if (!options_.band) {

@@ -1,14 +1,20 @@
-// pamor check and pamor render as the corpus builder calls them: exit codes, messages, JSON
-// shapes, and no half-written output on failure.
+// pamor check and pamor render as the corpus builder calls them, and pamor affect-sim as the
+// closed-loop experiments call it: exit codes, messages, file shapes, and no half-written output on
+// failure.
 #include <gtest/gtest.h>
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <vector>
 
 #include "pamor/io/json.hpp"
+#include "pamor/runtime/affect_loop.hpp"
 #include "pamor/io/numeric_csv.hpp"
 #include "pamor/motion/motion_csv.hpp"
 #include "../../../tests/support/cli_runner.hpp"
@@ -187,6 +193,122 @@ TEST(CliCheck, BatchRecordsEveryClipAndWhyItWasDropped) {
   EXPECT_EQ(pamor_cli("check --batch " + dir.file("nolist.txt") + " --fps 60 --json " + dir.file("c.json")).status, 1);
   EXPECT_EQ(pamor_cli("check --batch " + dir.write("e.txt", "# nothing\n") + " --fps 60 --json " + dir.file("c.json")).status, 1);
   EXPECT_FALSE(exists(dir.file("c.json")) || exists(dir.file("c.json.partial")));
+}
+
+// --- pamor affect-sim ---------------------------------------------------------------------------
+
+// A CSV with a header: one map per row (numbers; a text column reads as NaN and is kept as text).
+struct CsvRow {
+  std::map<std::string, double> num;
+  std::map<std::string, std::string> text;
+};
+std::vector<CsvRow> read_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::vector<std::string> head;
+  std::vector<CsvRow> rows;
+  auto split = [](const std::string& l) {
+    std::vector<std::string> f;
+    std::stringstream ss(l);
+    std::string x;
+    while (std::getline(ss, x, ',')) f.push_back(x);
+    return f;
+  };
+  if (!std::getline(in, line)) return rows;
+  head = split(line);
+  while (std::getline(in, line)) {
+    const auto f = split(line);
+    CsvRow r;
+    for (std::size_t i = 0; i < f.size() && i < head.size(); ++i) {
+      r.text[head[i]] = f[i];
+      char* end = nullptr;
+      const double v = std::strtod(f[i].c_str(), &end);
+      r.num[head[i]] = (end && *end == '\0' && !f[i].empty()) ? v : std::nan("");
+    }
+    rows.push_back(r);
+  }
+  return rows;
+}
+
+const std::string kModel = PAMOR_SHIPPED_MODEL;
+double runtime_gains_kp() { return pamor::runtime::AffectLoopGains{}.kp; }
+double runtime_gains_ki() { return pamor::runtime::AffectLoopGains{}.ki; }
+
+TEST(CliAffectSim, ClosedLoopOnSimulatedTimeOneRowPerWindowAndTheStatedLaw) {
+  TempDir dir;
+  const Result r = pamor_cli("affect-sim --model " + kModel + " --prompt 'wave right hand' --valence 0.5 --arousal 0 --schedule '3:-0.5,0.4' "
+                             "--duration 5 --affect-loop --csv " + dir.file("w.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("closed loop"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("deadline misses 0"), std::string::npos) << r.output;  // it waited for every primitive
+  EXPECT_FALSE(exists(dir.file("w.csv.partial")));
+  const auto rows = read_rows(dir.file("w.csv"));
+  // 5 s, then the orderly stop (hold 0.5 s, damp 1 s, 0.2 s more): 400 ms windows from t = 0.
+  ASSERT_GE(rows.size(), 15u);
+  ASSERT_LE(rows.size(), 18u);
+  const double kp = runtime_gains_kp(), ki = runtime_gains_ki();
+  double integral_v = 0.0;
+  bool by_hand = true;
+  int checked = 0;
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const auto& w = rows[k].num;
+    EXPECT_EQ(w.at("window"), double(k));
+    if (k > 0) {
+      EXPECT_NEAR(w.at("t_end") - rows[k - 1].num.at("t_end"), 0.4, 1e-6);
+    }
+    for (const char* c : {"executed_v", "executed_a", "generated_v", "generated_a", "loop_v", "loop_a"}) {
+      EXPECT_TRUE(std::isfinite(w.at(c))) << c << " in window " << k;
+      EXPECT_LE(std::abs(w.at(c)), 1.0) << c;
+    }
+    // The operator's target: the first until 3 s, the scheduled one after.
+    const bool later = w.at("t_end") > 3.01;
+    EXPECT_NEAR(w.at("target_v"), later ? -0.5 : 0.5, 1e-6) << k;
+    EXPECT_NEAR(w.at("target_a"), later ? 0.4 : 0.0, 1e-6) << k;
+    // The law, by hand, on valence: e = target - executed; i += ki e; u = target + kp e + i. The
+    // anti-windup only binds at the limits; once there the integral is held and the hand
+    // calculation stops.
+    const double e = w.at("target_v") - w.at("executed_v");
+    integral_v += ki * e;
+    const double u = w.at("target_v") + kp * e + integral_v;
+    by_hand = by_hand && std::abs(u) < 0.99 && w.at("saturated_v") == 0.0;
+    if (by_hand) {
+      EXPECT_NEAR(w.at("loop_v"), u, 2e-3) << k;
+      ++checked;
+    }
+  }
+  EXPECT_GE(checked, 3);
+  // The end is the safety filter's orderly stop: one hold, one damp.
+  EXPECT_NE(r.output.find("holds 1, damps 1"), std::string::npos) << r.output;
+  const std::string last = rows.back().text.at("safety_state");
+  EXPECT_TRUE(last == "damping" || last == "stopped") << last;
+  bool tracked = false;
+  for (const auto& w : rows) tracked |= w.text.at("safety_state") == "tracking";
+  EXPECT_TRUE(tracked);
+}
+
+TEST(CliAffectSim, OpenLoopLeavesTheLoopColumnsAtZeroAndBadArgumentsAreRefused) {
+  TempDir dir;
+  const Result r = pamor_cli("affect-sim --model " + kModel + " --prompt 'walk forward' --duration 2 --root fixed --measure-root estimated "
+                             "--kp-scale 0.5 --rate 50 --csv " + dir.file("o.csv"));
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("open loop, root fixed (measured: estimated), tracking kp x 0.5, 50 Hz"), std::string::npos) << r.output;
+  const auto rows = read_rows(dir.file("o.csv"));
+  ASSERT_GE(rows.size(), 5u);
+  for (const auto& w : rows) {
+    EXPECT_EQ(w.num.at("loop_v"), 0.0);
+    EXPECT_EQ(w.num.at("loop_a"), 0.0);
+  }
+
+  for (const std::string bad : {"--schedule '3:2,0'", "--schedule 'abc'", "--schedule '3:0,0;2:0,0'", "--root sideways",
+                                "--measure-root guess", "--rate 300", "--kp-scale 0"}) {
+    const Result u = pamor_cli("affect-sim --model " + kModel + " --prompt bow " + bad + " --csv " + dir.file("u.csv"));
+    EXPECT_EQ(u.status, 2) << bad << ": " << u.output;
+    EXPECT_FALSE(exists(dir.file("u.csv"))) << bad;
+  }
+  const Result missing = pamor_cli("affect-sim --model " + dir.file("nosuch") + " --prompt bow --csv " + dir.file("m.csv"));
+  EXPECT_EQ(missing.status, 1) << missing.output;
+  EXPECT_FALSE(exists(dir.file("m.csv")));
+  EXPECT_FALSE(exists(dir.file("m.csv.partial")));
 }
 
 #if defined(PAMOR_TEST_RENDER)

@@ -1,5 +1,6 @@
 // The simulated G1 against hand-worked physics: PD tracking, the torque clamp, falling and the
-// band, the arm-SDK blend over the standing controller, the IMU's frames, and exact resets.
+// band, the arm-SDK blend over the standing controller, the IMU's frames, exact resets, a band that
+// follows a moving anchor, and the in-process robot link.
 #include <gtest/gtest.h>
 
 #include <mujoco/mujoco.h>
@@ -8,6 +9,7 @@
 #include <cstdio>
 
 #include "pamor/mujoco/physics_g1.hpp"
+#include "pamor/mujoco/simulated_link.hpp"
 
 namespace {
 
@@ -345,6 +347,75 @@ TEST(PhysicsG1, ResetStartsExactlyAtThePose) {
   sim.step();
   sim.read_state(s);
   EXPECT_EQ(s.tick, 2u);  // ms of simulated time
+}
+
+TEST(PhysicsG1, BandFollowsAMovingAnchor) {
+  // The anchor glides 10 cm forward, 3 cm up and turns 0.2 rad about the vertical over 1 s (a
+  // smoothstep), as a generated root would: the pelvis follows it, the legs holding their pose. (Up,
+  // so the feet leave the floor: a root that pushed stiff legs into the floor or dragged planted feet
+  // would meet their resistance too, which is physics, not the band.)
+  PhysicsG1 sim(kScene, band_on());
+  const Pose start = sim.pose();
+  sim.set_lowcmd(hold_stand(sim));
+  double worst_lag = 0.0;
+  Vec3<double> p = start.root_pos;
+  Quat<double> q = start.root_rot;
+  for (int k = 0; k < steps(sim, 2.0); ++k) {
+    const double u = std::min(sim.time(), 1.0), s = u * u * (3.0 - 2.0 * u);
+    p = start.root_pos + Vec3<double>(0.10 * s, 0.0, 0.03 * s);
+    q = Quat<double>(Eigen::AngleAxisd(0.2 * s, Vec3<double>::UnitZ())) * start.root_rot;
+    const double pos[3] = {p.x(), p.y(), p.z()}, quat[4] = {q.w(), q.x(), q.y(), q.z()};
+    sim.set_band_anchor(pos, quat);
+    sim.step();
+    worst_lag = std::max(worst_lag, (sim.pose().root_pos - p).norm());
+  }
+  const Pose end = sim.pose();
+  std::printf("band follows: end error %.4f m, %.4f rad; worst lag %.4f m\n", (end.root_pos - p).norm(),
+              angle_between(end.root_rot, q), worst_lag);
+  // Spring 10 kN/m, damping ~critical for the whole robot: a lag of millimetres to a centimetre.
+  EXPECT_LT((end.root_pos - p).norm(), 0.005);
+  EXPECT_LT(angle_between(end.root_rot, q), 0.01);
+  EXPECT_LT(worst_lag, 0.03);
+  // A non-finite anchor is ignored: the pelvis stays where the last good one holds it.
+  const double nan_pos[3] = {std::nan(""), 0.0, 0.0}, quat[4] = {1, 0, 0, 0};
+  sim.set_band_anchor(nan_pos, quat);
+  for (int k = 0; k < steps(sim, 0.5); ++k) sim.step();
+  EXPECT_LT((sim.pose().root_pos - p).norm(), 0.005);
+}
+
+TEST(PhysicsG1, WithoutTheBandAnAnchorDoesNothing) {
+  PhysicsG1 sim(kScene);
+  PhysicsG1 same(kScene);
+  const double pos[3] = {1.0, 0.0, 1.5}, quat[4] = {1, 0, 0, 0};
+  sim.set_band_anchor(pos, quat);
+  for (int k = 0; k < steps(sim, 0.3); ++k) sim.step(), same.step();
+  EXPECT_EQ(sim.pose().root_pos, same.pose().root_pos);
+}
+
+TEST(SimulatedLink, OneFreshStatePerStepAndCommandsDriveTheMotors) {
+  PhysicsG1 sim(kScene, band_on());
+  pamor::mujoco::SimulatedLink link(sim, pamor::runtime::CommandMode::lowcmd);
+  JointState s;
+  EXPECT_EQ(link.poll_state(s), pamor::runtime::StatePoll::fresh);  // the state at reset
+  EXPECT_EQ(link.poll_state(s), pamor::runtime::StatePoll::none);
+  JointCommand c = hold_stand(sim);
+  c.q[kLeftElbow] = float(c.q[kLeftElbow] - 0.4);
+  c.kp[kLeftElbow] = 60.0f;
+  link.send(c);
+  for (int k = 0; k < steps(sim, 1.0); ++k) sim.step();
+  EXPECT_EQ(link.poll_state(s), pamor::runtime::StatePoll::none);  // nobody said it stepped
+  link.stepped();
+  ASSERT_EQ(link.poll_state(s), pamor::runtime::StatePoll::fresh);
+  EXPECT_NEAR(s.q[kLeftElbow], c.q[kLeftElbow], 0.03);
+  EXPECT_EQ(link.sent(), 1u);
+  // arm_sdk semantics: the weight blends the command over the standing controller.
+  PhysicsG1 arm(kScene, band_on());
+  pamor::mujoco::SimulatedLink arm_link(arm, pamor::runtime::CommandMode::arm_sdk);
+  c.weight = 0.0f;
+  arm_link.send(c);
+  for (int k = 0; k < steps(arm, 1.0); ++k) arm.step();
+  arm.read_state(s);
+  EXPECT_NEAR(s.q[kLeftElbow], arm.standing_command().q[kLeftElbow], 0.03);
 }
 
 TEST(PhysicsG1, RejectsAFileMuJoCoCannotLoad) {

@@ -56,6 +56,11 @@ class PhysicsG1 {
   /// The same from plain arrays: root position, unit quaternion (w first), 29 joint angles.
   void reset(const double root[3], const double quat_wxyz[4], const double* q);
 
+  /// Moves the band's anchor (with the band on; otherwise it does nothing): from the next step the
+  /// pelvis is pulled toward this pose instead. Fed the generated root every step, the simulated
+  /// pelvis follows the motion's own root while the motors track its joints (a kinematic root).
+  void set_band_anchor(const double pos[3], const double quat_wxyz[4]);
+
   /// Whole-body command (what rt/lowcmd carries): from now on it drives all 29 motors.
   void set_lowcmd(const runtime::JointCommand& c);
   /// Arm-SDK command (rt/arm_sdk): the standing controller drives every motor, and on joints
