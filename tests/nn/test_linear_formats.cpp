@@ -479,6 +479,65 @@ TEST(ThreadPool, FirstJobRightAfterConstruction) {
   EXPECT_EQ(hits.load(), 200 * 8);
 }
 
+// A worker that loses its core in the middle of an item (simulated: it sleeps 20 ms in its first
+// item) holds that job up once; the next kSerialJobsMin jobs run on the caller alone, and then the
+// workers are used again.
+TEST(ThreadPool, AWorkerDescheduledMidItemHoldsUpOneJobThenTheCallerGoesOnAlone) {
+  nn::ThreadPool pool(2);
+  struct Job {
+    std::thread::id caller;
+    std::atomic<bool> worker_claimed{false};
+    std::atomic<int> hits[16];
+    std::atomic<int> on_worker{0};
+    bool slow_worker = true;
+    std::chrono::milliseconds wait{2000};
+  } job;
+  job.caller = std::this_thread::get_id();
+  // Items on the caller wait until a worker has claimed one (at most `wait`), so a worker that can
+  // claim surely does.
+  auto task = [](void* ctx, std::size_t i) noexcept {
+    auto& j = *static_cast<Job*>(ctx);
+    j.hits[i].fetch_add(1);
+    if (std::this_thread::get_id() != j.caller) {
+      j.on_worker.fetch_add(1);
+      const bool first = !j.worker_claimed.exchange(true);
+      if (first && j.slow_worker) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      return;
+    }
+    const auto until = std::chrono::steady_clock::now() + j.wait;
+    while (!j.worker_claimed.load() && std::chrono::steady_clock::now() < until) std::this_thread::yield();
+  };
+  auto run = [&](bool slow, std::chrono::milliseconds wait) {
+    job.wait = wait;
+    for (auto& h : job.hits) h.store(0);
+    job.worker_claimed.store(false);
+    job.on_worker.store(0);
+    job.slow_worker = slow;
+    const auto t0 = std::chrono::steady_clock::now();
+    pool.run(16, task, &job);
+    for (std::size_t i = 0; i < 16; ++i) EXPECT_EQ(job.hits[i].load(), 1) << i;
+    return std::chrono::steady_clock::now() - t0;
+  };
+  const auto held = run(true, std::chrono::milliseconds(2000));
+  EXPECT_GE(held, std::chrono::milliseconds(19));  // it had to wait for the claimed item
+  EXPECT_EQ(pool.stalls(), 1u);
+  // The next jobs: the caller alone, at once (no worker item, no wait for one).
+  for (std::uint32_t k = 0; k + 1 < nn::ThreadPool::kSerialJobsMin; ++k) {
+    auto quick = [](void* ctx, std::size_t) noexcept { static_cast<std::atomic<int>*>(ctx)->fetch_add(1); };
+    std::atomic<int> n{0};
+    pool.run(4, quick, &n);
+    ASSERT_EQ(n.load(), 4);
+    if (k == 0) {
+      // No worker claims anything, though the caller's items give it 20 ms each to do so.
+      run(false, std::chrono::milliseconds(20));
+      EXPECT_EQ(job.on_worker.load(), 0);
+    }
+  }
+  // Then the workers take part again.
+  run(false, std::chrono::milliseconds(2000));
+  EXPECT_GT(job.on_worker.load(), 0);
+}
+
 // Which kernels this build runs (printed, so a log shows whether the ISA paths were tested). The
 // native build on an AVX512-BF16 / VNNI machine must use them: -march=native there defines the macros.
 TEST(LinearFormats, IsaKernelsInUse) {
