@@ -533,9 +533,17 @@ TEST(ThreadPool, AWorkerDescheduledMidItemHoldsUpOneJobThenTheCallerGoesOnAlone)
       EXPECT_EQ(job.on_worker.load(), 0);
     }
   }
-  // Then the workers take part again.
-  run(false, std::chrono::milliseconds(2000));
-  EXPECT_GT(job.on_worker.load(), 0);
+  // Then the workers take part again. (On a loaded machine a worker may really lose its core in
+  // one of the jobs above, which starts another serial stretch: run those out and try again.)
+  bool again = false;
+  for (int attempt = 0; attempt < 5 && !again; ++attempt) {
+    run(false, std::chrono::milliseconds(200));
+    again = job.on_worker.load() > 0;
+    auto quick = [](void* ctx, std::size_t) noexcept { static_cast<std::atomic<int>*>(ctx)->fetch_add(1); };
+    std::atomic<int> n{0};
+    for (std::uint32_t k = 0; !again && k < nn::ThreadPool::kSerialJobsMax; ++k) pool.run(4, quick, &n);
+  }
+  EXPECT_TRUE(again);
 }
 
 // Which kernels this build runs (printed, so a log shows whether the ISA paths were tested). The
