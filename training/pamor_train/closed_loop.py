@@ -233,8 +233,7 @@ def main(argv=None):
             d[c] += int(last[c])
         end = r["schedule"][-1][0] + a.hold
         d["holds_before_the_end"] += int(max([row["holds"] for row in r["rows"] if row["t_end"] <= end] or [0]))
-    for k, runs_ in [("samples", runs)]:
-        res[k] = {"runs": len(runs_)}
+    res["samples"] = {"runs": len(runs)}
     with open(os.path.join(a.out, "closed_loop.json"), "w") as f:
         json.dump({**res, "runs": [{k: v for k, v in r.items() if k != "rows"} for r in runs]}, f, indent=1)
     write_md(a, res, prompts, kp_scales)
