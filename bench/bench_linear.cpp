@@ -100,7 +100,7 @@ void bench_shape(nn::WeightFormat format, bool panels, std::size_t budget_bytes,
     }
     if (panels) {  // what the loader does to a file's matrices
       nn::pack_panels(format, In, Out, static_cast<unsigned char*>(const_cast<void*>(w.weight)));
-      w.layout = nn::WeightLayout::panels32;
+      w.layout = nn::kPanelLayout;
     }
     layers.emplace_back(w);
   }

@@ -64,7 +64,7 @@ class Arena {
     }
     if (nn::panels_available(format_, in, out)) {  // as the loader does to a file's matrices
       nn::pack_panels(format_, in, out, static_cast<unsigned char*>(const_cast<void*>(w.weight)));
-      w.layout = nn::WeightLayout::panels32;
+      w.layout = nn::kPanelLayout;
     }
     return w;
   }

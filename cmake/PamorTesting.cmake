@@ -13,7 +13,20 @@
 #       a test that only prints the reason and reports itself skipped (ctest: "Skipped")
 include_guard(GLOBAL)
 
-find_package(GTest REQUIRED)
+if(CMAKE_CROSSCOMPILING)
+  # The host's GoogleTest libraries are for the host: a cross build (the Jetson's, run under qemu
+  # by scripts/cross-check.sh) compiles Debian's GoogleTest sources (package googletest) instead.
+  set(PAMOR_GTEST_SOURCE_DIR "/usr/src/googletest" CACHE PATH "GoogleTest sources for cross builds")
+  if(NOT EXISTS "${PAMOR_GTEST_SOURCE_DIR}/CMakeLists.txt")
+    message(FATAL_ERROR "cross-compiled tests need GoogleTest's sources in PAMOR_GTEST_SOURCE_DIR (apt-get install googletest)")
+  endif()
+  set(BUILD_GMOCK OFF CACHE BOOL "" FORCE)
+  set(INSTALL_GTEST OFF CACHE BOOL "" FORCE)
+  add_subdirectory("${PAMOR_GTEST_SOURCE_DIR}" "${CMAKE_BINARY_DIR}/googletest" EXCLUDE_FROM_ALL)
+  add_library(GTest::gtest_main ALIAS gtest_main)
+else()
+  find_package(GTest REQUIRED)
+endif()
 include(GoogleTest)
 
 set(PAMOR_TEST_DATA_DIR "${PROJECT_SOURCE_DIR}/tests/data")

@@ -12,6 +12,7 @@
 #include <thread>
 
 #include <pamor/generator.hpp>
+#include <pamor/nn/kernel_hint.hpp>
 
 using Clock = std::chrono::steady_clock;
 constexpr auto kPeriod = std::chrono::milliseconds(400);  // 8 frames at 20 Hz
@@ -43,6 +44,9 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "%s\n", e.what());
     return 1;
   }
+  // Which Linear kernel this program was compiled with, and whether the CPU could run a faster one.
+  std::printf("kernel: %s\n", pamor::nn::linear_kernel_name());
+  if (const char* hint = pamor::nn::faster_kernel_hint()) std::fprintf(stderr, "%s\n", hint);
   gen->set_valence(0.0f);
   gen->set_arousal(-0.6f);
   pamor::RobotPose<float> standing;  // zero joint angles, pelvis 0.793 m above the floor

@@ -315,7 +315,7 @@ TEST(LinearFormats, ThreadsGiveTheSameBits) {
   }
 }
 
-// --- weights rearranged into panels (linear_panels_avx512.hpp) ------------------------------------
+// --- weights rearranged into panels (detail/linear_panels.hpp) ------------------------------------
 
 std::size_t element_bytes(nn::WeightFormat f) { return f == nn::WeightFormat::f32 ? 4 : f == nn::WeightFormat::bf16 ? 2 : 1; }
 
@@ -328,29 +328,35 @@ struct PanelCopy {
     bytes.assign(b, b + in * out * element_bytes(rows.format));
     nn::pack_panels(rows.format, in, out, bytes.data());
     view.weight = bytes.data();
-    view.layout = nn::WeightLayout::panels32;
+    view.layout = nn::kPanelLayout;
   }
 };
 
-// The layout is the one the header documents, element by element (independent index arithmetic).
+// The layout is the one the header documents, element by element (independent index arithmetic),
+// at every width a kernel uses, with and without the AVX-512 int8 offset.
 TEST(LinearPanels, LayoutIsTheDocumentedOne) {
   constexpr std::size_t kIn = 12, kOut = 64;
   const RandomLinear lin(kIn, kOut, 40);
-  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
-    const std::size_t g = nn::panel_group(format), e = element_bytes(format);
-    const PanelCopy packed(lin.view(format), kIn, kOut);
-    const auto* rows = static_cast<const unsigned char*>(lin.view(format).weight);
-    std::size_t wrong = 0;
-    for (std::size_t o = 0; o < kOut; ++o)
-      for (std::size_t i = 0; i < kIn; ++i) {
-        const std::size_t p = o / 32, j = o % 32, grp = i / g, k = i % g;
-        const unsigned char* got = packed.bytes.data() + (((p * (kIn / g) + grp) * 32 + j) * g + k) * e;
-        const unsigned char* want = rows + (o * kIn + i) * e;
-        if (format == nn::WeightFormat::i8) wrong += got[0] != static_cast<unsigned char>(static_cast<std::int8_t>(want[0]) + 128);
-        else wrong += std::memcmp(got, want, e) != 0;
+  for (std::size_t width : {8u, 16u, 32u})
+    for (bool offset : {false, true})
+      for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+        const std::size_t g = nn::panel_group(format), e = element_bytes(format);
+        const auto* rows = static_cast<const unsigned char*>(lin.view(format).weight);
+        std::vector<unsigned char> packed(rows, rows + kIn * kOut * e);
+        nn::pack_panels_of(format, kIn, kOut, width, offset, packed.data());
+        std::size_t wrong = 0;
+        for (std::size_t o = 0; o < kOut; ++o)
+          for (std::size_t i = 0; i < kIn; ++i) {
+            const std::size_t p = o / width, j = o % width, grp = i / g, k = i % g;
+            const unsigned char* got = packed.data() + (((p * (kIn / g) + grp) * width + j) * g + k) * e;
+            const unsigned char* want = rows + (o * kIn + i) * e;
+            if (format == nn::WeightFormat::i8 && offset)
+              wrong += got[0] != static_cast<unsigned char>(static_cast<std::int8_t>(want[0]) + 128);
+            else
+              wrong += std::memcmp(got, want, e) != 0;
+          }
+        EXPECT_EQ(wrong, 0u) << nn::weight_format_name(format) << " width " << width << (offset ? " +128" : "");
       }
-    EXPECT_EQ(wrong, 0u) << nn::weight_format_name(format);
-  }
 }
 
 template <std::size_t Rows, std::size_t In, std::size_t Out> void check_panels(std::uint32_t seed) {
@@ -392,25 +398,47 @@ TEST(LinearPanels, MatchTheReferenceAtTheModelsShapes) {
 }
 
 // Which matrices are rearranged: only whole panels and whole input groups, and only where the
-// kernels exist (printed, so the log shows whether panels were tested on this machine).
+// kernels exist (printed, so the log shows which panels were tested on this machine).
 TEST(LinearPanels, AvailableExactlyWhereTheKernelsAre) {
-  std::printf("panels: fp32 %s, bf16 %s, int8 %s\n", nn::panel_kernel_for(nn::WeightFormat::f32) ? "yes" : "no",
-              nn::panel_kernel_for(nn::WeightFormat::bf16) ? "yes" : "no", nn::panel_kernel_for(nn::WeightFormat::i8) ? "yes" : "no");
+  std::printf("panels of %zu outputs (%s): fp32 %s, bf16 %s, int8 %s\n", nn::kPanelOutputs, nn::weight_layout_name(nn::kPanelLayout),
+              nn::panel_kernel_for(nn::WeightFormat::f32) ? "yes" : "no", nn::panel_kernel_for(nn::WeightFormat::bf16) ? "yes" : "no",
+              nn::panel_kernel_for(nn::WeightFormat::i8) ? "yes" : "no");
 #if defined(__AVX512F__) && defined(__AVX512BW__) && (defined(__GNUC__) || defined(__clang__))
+  EXPECT_EQ(nn::kPanelOutputs, 32u);
   EXPECT_TRUE(nn::panel_kernel_for(nn::WeightFormat::f32));
   EXPECT_EQ(nn::panel_kernel_for(nn::WeightFormat::bf16), nn::linear_uses_isa_kernel(nn::WeightFormat::bf16));
   EXPECT_EQ(nn::panel_kernel_for(nn::WeightFormat::i8), nn::linear_uses_isa_kernel(nn::WeightFormat::i8));
+#elif (defined(__AVX2__) && defined(__FMA__) || defined(__aarch64__)) && (defined(__GNUC__) || defined(__clang__))
+  EXPECT_EQ(nn::kPanelOutputs, 2 * xsimd::batch<float>::size);
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) EXPECT_TRUE(nn::panel_kernel_for(format));
 #else
+  EXPECT_EQ(nn::kPanelOutputs, 0u);
+  EXPECT_EQ(nn::kPanelLayout, nn::WeightLayout::rows);
   EXPECT_FALSE(nn::panel_kernel_for(nn::WeightFormat::f32));
 #endif
   for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
     EXPECT_FALSE(nn::panels_available(format, 512, 69));  // the decoder head: not whole panels
-    EXPECT_FALSE(nn::panels_available(format, 512, 16));
+    EXPECT_FALSE(nn::panels_available(format, 512, 4));   // narrower than any panel
     EXPECT_EQ(nn::panels_available(format, 512, 512), nn::panel_kernel_for(format));
   }
   EXPECT_FALSE(nn::panels_available(nn::WeightFormat::i8, 69, 512));
   EXPECT_FALSE(nn::panels_available(nn::WeightFormat::bf16, 69, 512));
   EXPECT_EQ(nn::panels_available(nn::WeightFormat::f32, 69, 512), nn::panel_kernel_for(nn::WeightFormat::f32));
+}
+
+// Weights in a layout this build's kernels do not read (panels packed by a part of the program
+// compiled with other flags) are refused when a layer is bound, never read as rows.
+TEST(LinearPanels, ALayerRefusesPanelsOfAnotherKernel) {
+  const RandomLinear lin(64, 64, 62);
+  for (auto layout : {nn::WeightLayout::panels8, nn::WeightLayout::panels16, nn::WeightLayout::panels32}) {
+    nn::LinearWeights w = lin.view(nn::WeightFormat::f32);
+    w.layout = layout;
+    if (layout == nn::kPanelLayout) {
+      EXPECT_NO_THROW((nn::Linear<64, 64>(w)));
+    } else {
+      EXPECT_THROW((nn::Linear<64, 64>(w, "probe")), pamor::Error) << nn::weight_layout_name(layout);
+    }
+  }
 }
 
 // The loader rearranges a file's Linear in place, once: a second layer bound to the same file
@@ -440,7 +468,7 @@ TEST(LinearPanels, LoaderRearrangesInPlaceOnce) {
     EXPECT_TRUE(relatively_close(y.data(), kernel_reference(rows, x.data(), kRows, kIn, kOut).data(), y.size(), 1e-5))
         << nn::weight_format_name(format);
     if (nn::panels_available(format, kIn, kOut)) {
-      EXPECT_EQ(a.layout, nn::WeightLayout::panels32);
+      EXPECT_EQ(a.layout, nn::kPanelLayout);
       EXPECT_THROW((void)f.tensor<float>("l.weight"), pamor::Error);
       EXPECT_THROW((nn::linear_weights<kIn / 2, kOut * 2>(f, "l")), pamor::Error);  // wrong shape, still named
     } else {

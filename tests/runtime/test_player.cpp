@@ -33,10 +33,19 @@ Player::Options options(double rate) {
   return o;
 }
 
-// Steps in real time, so the generation thread has the time a robot loop would give it.
+// Steps in real time, so the generation thread has the time a robot loop would give it. While the
+// stream plays it also waits, as a simulated clock would, for a primitive the generation thread is
+// still making: on a loaded machine (CI runs two test processes on two cores) a late primitive would
+// otherwise insert a starving frame and shift the frame arithmetic these tests check. Whether the
+// generator keeps up in real time is the benchmark's question (`pamor bench`), not a unit test's.
 const runtime::StreamFrame& step_paced(Player& p) {
   std::this_thread::sleep_for(std::chrono::duration<double>(1.0 / p.rate_hz()));
-  return p.step();
+  const runtime::StreamFrame& f = p.step();
+  const auto t0 = std::chrono::steady_clock::now();
+  while (f.state == runtime::StreamState::playing && p.generating() &&
+         std::chrono::steady_clock::now() - t0 < std::chrono::seconds(20))
+    std::this_thread::sleep_for(std::chrono::microseconds(200));
+  return f;
 }
 
 TEST(Player, At20HzTheFramesAreTheGeneratorsPoses) {
@@ -125,6 +134,7 @@ TEST(Player, CommandsTakeEffectAtABoundaryAndTheFrameSaysWhere) {
   ASSERT_GT(changed_at, 30u) << "the command never took effect";
   // The frame where the count changes is the first of a primitive: 20 knots per second at 50 Hz,
   // so primitive k starts at frame 20 k (knot 8 k).
+  ASSERT_EQ(player->status().deadline_misses, 0u);
   EXPECT_EQ(changed_at, primitive_at_change * 20);
   const runtime::PlayerStatus s = player->status();
   EXPECT_EQ(s.commands_applied, 1u);

@@ -11,7 +11,7 @@
 // "<weight name>_scale" [Out] (W = scale[o] * q[o][i]); biases and norms are F32. Every shape is
 // checked against the compile-time sizes, so a file of the wrong preset fails here with the
 // tensor's name, never later. The views stay valid as long as the SafeTensors object lives.
-// Where the target has the panel kernels (linear_panels_avx512.hpp), a weight matrix of a shape
+// Where the target has a panel kernel (detail/linear_panels.hpp), a weight matrix of a shape
 // they take is rearranged into panels in the file's buffer the first time a layer binds it; the
 // file on disk is untouched, and the tensor's typed access (tensor<T>) is refused from then on.
 #pragma once
@@ -24,13 +24,14 @@
 #include "pamor/nn/attention.hpp"
 #include "pamor/nn/layer_norm.hpp"
 #include "pamor/nn/linear.hpp"
-#include "pamor/nn/detail/linear_panels_avx512.hpp"
+#include "pamor/nn/detail/linear_panels.hpp"
 #include "pamor/nn/transformer_layer.hpp"
 
 namespace pamor::nn {
 
-/// Layout tag of Linear weights rearranged into panels (io::SafeTensors::rearrange).
-inline constexpr std::uint32_t kPanelLayoutTag = 0x33504E4Cu;  // "LNP3"
+/// Layout tag of Linear weights rearranged into this build's panels (io::SafeTensors::rearrange):
+/// "LNP" and the panel width, so parts of a program built for different panels never share them.
+inline constexpr std::uint32_t kPanelLayoutTag = 0x00504E4Cu | std::uint32_t(kPanelOutputs) << 24;
 
 template <std::size_t In, std::size_t Out>
 inline LinearWeights linear_weights(io::SafeTensors& f, const std::string& weight_name, const std::string& bias_name) {
@@ -54,7 +55,7 @@ inline LinearWeights linear_weights(io::SafeTensors& f, const std::string& weigh
     const WeightFormat format = w.format;
     w.weight = f.rearrange(weight_name, kPanelLayoutTag,
                            [format](unsigned char* bytes, std::size_t) { pack_panels(format, In, Out, bytes); });
-    w.layout = WeightLayout::panels32;
+    w.layout = kPanelLayout;
   } else {
     w.weight = f.bytes(weight_name);
     if (info.layout != 0)

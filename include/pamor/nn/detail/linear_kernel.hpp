@@ -26,9 +26,10 @@
 // kernel's rate in cache, at the price of rounding the inputs to bf16 / quantising them to int8).
 // linear_forward_portable always runs this file's kernel (tests cover both on every machine).
 //
-// Where the target has AVX-512, the loader rearranges the weights into panels of 32 outputs
-// (linear_panels_avx512.hpp: no horizontal sums, one sequential stream) and linear_forward runs
-// the panel kernel on them; the row kernels here then serve the shapes panels do not fit.
+// Where the target has panel kernels (AVX-512, AVX2 + FMA, NEON: linear_panels.hpp), the loader
+// rearranges the weights into panels of 32 / 16 / 8 outputs (no horizontal sums, one sequential
+// stream) and linear_forward runs the panel kernel on them; the row kernels here then serve the
+// shapes panels do not fit.
 //
 // Threads: given a ThreadPool of more than one thread, a big enough W is cut into chunks of
 // consecutive output rows claimed by the pool's threads, the caller included (linear_split.hpp);
@@ -43,7 +44,7 @@
 
 #include "pamor/nn/detail/lane_sums_avx512.hpp"
 #include "pamor/nn/detail/linear_kernel_avx512.hpp"
-#include "pamor/nn/detail/linear_panels_avx512.hpp"
+#include "pamor/nn/detail/linear_panels.hpp"
 #include "pamor/nn/detail/linear_split.hpp"
 #include "pamor/nn/linear_weights.hpp"
 #include "pamor/nn/simd.hpp"
@@ -311,15 +312,13 @@ inline constexpr bool linear_uses_isa_kernel(WeightFormat f) noexcept {
 
 /// The portable kernel (xsimd, fp32 arithmetic on widened weights) whatever the target: what
 /// linear_forward falls back to, callable on its own so tests cover it on every machine.
-/// Weights in panels (WeightLayout::panels32, only ever made where the panel kernels exist) always
-/// go to the panel kernel.
+/// Weights in panels (kPanelLayout, only ever made where a panel kernel exists) always go to the
+/// panel kernel.
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_forward_portable(const LinearWeights& w, const float* x, float* y, ThreadPool* pool = nullptr) noexcept {
   static_assert(Rows > 0 && In > 0 && Out > 0, "a Linear needs at least one row, input and output");
-#if defined(PAMOR_NN_PANELS512)
-  if constexpr (Out % kPanelOutputs == 0)
-    if (w.layout == WeightLayout::panels32) return avx512::linear_panels<Rows, In, Out>(w, x, y, pool);
-#endif
+  if constexpr (kPanelOutputs > 0 && Out % (kPanelOutputs > 0 ? kPanelOutputs : 1) == 0)
+    if (w.layout == kPanelLayout) return linear_panels<Rows, In, Out>(w, x, y, pool);
   switch (w.format) {
     case WeightFormat::f32: simd::linear_format<simd::F32Format, Rows, In, Out>(w, x, y, pool); break;
     case WeightFormat::bf16: simd::linear_format<simd::Bf16Format, Rows, In, Out>(w, x, y, pool); break;
@@ -334,10 +333,8 @@ inline void linear_forward_portable(const LinearWeights& w, const float* x, floa
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_forward(const LinearWeights& w, const float* x, float* y, ThreadPool* pool = nullptr) noexcept {
   static_assert(Rows > 0 && In > 0 && Out > 0, "a Linear needs at least one row, input and output");
-#if defined(PAMOR_NN_PANELS512)
-  if constexpr (Out % kPanelOutputs == 0)
-    if (w.layout == WeightLayout::panels32) return avx512::linear_panels<Rows, In, Out>(w, x, y, pool);
-#endif
+  if constexpr (kPanelOutputs > 0 && Out % (kPanelOutputs > 0 ? kPanelOutputs : 1) == 0)
+    if (w.layout == kPanelLayout) return linear_panels<Rows, In, Out>(w, x, y, pool);
 #if defined(PAMOR_NN_VNNI512)
   if (w.format == WeightFormat::i8) return avx512::linear_i8<Rows, In, Out>(w, x, y, pool);
 #endif

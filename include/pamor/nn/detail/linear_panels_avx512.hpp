@@ -1,9 +1,8 @@
-// Linear weights rearranged at load time into panels of 32 outputs, and the AVX-512 kernels that
-// stream them. Where these exist the loader (load_weights.hpp) rearranges every Linear it can, in
-// place in the file's buffer, so the weights still take their file size in memory.
+// The AVX-512 kernels for Linear weights rearranged at load time into panels of 32 outputs
+// (panel_layout.hpp; linear_panels.hpp says which panel kernel a build has). Where these exist the
+// loader (load_weights.hpp) rearranges every Linear it can, in place in the file's buffer, so the
+// weights still take their file size in memory.
 //
-//   panels_available(format, in, out)                      whether a matrix of this shape can use them
-//   pack_panels(format, in, out, bytes)                     [out, in] rows -> panels, in place (load time)
 //   avx512::linear_panels<Rows, In, Out>(weights, x, y, pool)   the product, like linear_forward
 //
 // Why: in torch's [out, in] rows every output is a dot product along a row, so each block of
@@ -14,8 +13,9 @@
 // it keeps the memory busy while the multiplies run (bench/bench_linear: fp32 18 -> 26 GB/s,
 // int8 12 -> 25 GB/s against a 27 GB/s read bandwidth, 10 rows).
 //
-// Layout: panel p holds outputs [32p, 32p + 32); inside it, groups of G consecutive inputs
-// (G = 1 fp32, 2 bf16, 4 int8), each group 32 outputs x G elements, output-major:
+// Layout (panel_layout.hpp, width 32): panel p holds outputs [32p, 32p + 32); inside it, groups
+// of G consecutive inputs (G = 1 fp32, 2 bf16, 4 int8), each group 32 outputs x G elements,
+// output-major:
 //
 //   packed[((p * (In / G) + g) * 32 + j) * G + k] = W[32 p + j][G g + k]
 //
@@ -36,66 +36,20 @@
 #include <cstdint>
 #include <cstring>
 #include <type_traits>
-#include <vector>
 
 #include "pamor/nn/detail/linear_kernel_avx512.hpp"
 #include "pamor/nn/detail/linear_split.hpp"
+#include "pamor/nn/detail/panel_layout.hpp"
 #include "pamor/nn/linear_weights.hpp"
 
 #if defined(PAMOR_NN_KERNELS512) && (defined(__GNUC__) || defined(__clang__))
 #define PAMOR_NN_PANELS512 1
 #endif
 
-namespace pamor::nn {
-
-/// Outputs per panel, and the inputs per group of each format.
+namespace pamor::nn::avx512 {
+/// Outputs per panel: two 16-lane vectors.
 inline constexpr std::size_t kPanelOutputs = 32;
-inline constexpr std::size_t panel_group(WeightFormat f) noexcept {
-  return f == WeightFormat::f32 ? 1 : f == WeightFormat::bf16 ? 2 : 4;
-}
-
-/// Whether this build has the panel kernel for format f (AVX-512F: fp32; + BF16; + VNNI).
-inline constexpr bool panel_kernel_for(WeightFormat f) noexcept {
-#if defined(PAMOR_NN_PANELS512)
-  switch (f) {
-    case WeightFormat::f32: return true;
-#if defined(PAMOR_NN_BF16DOT512)
-    case WeightFormat::bf16: return true;
-#endif
-#if defined(PAMOR_NN_VNNI512)
-    case WeightFormat::i8: return true;
-#endif
-    default: return false;
-  }
-#else
-  (void)f;
-  return false;
-#endif
-}
-
-/// Whether an In x Out matrix of format f is rearranged into panels on this build.
-inline constexpr bool panels_available(WeightFormat f, std::size_t in, std::size_t out) noexcept {
-  return panel_kernel_for(f) && out % kPanelOutputs == 0 && in % panel_group(f) == 0;
-}
-
-/// Rearranges an [out, in] matrix of format f into panels, in place (needs panels_available).
-/// Load time only: it allocates a copy of the matrix.
-inline void pack_panels(WeightFormat f, std::size_t in, std::size_t out, unsigned char* bytes) {
-  const std::size_t g = panel_group(f);
-  const std::size_t elem = f == WeightFormat::f32 ? 4 : f == WeightFormat::bf16 ? 2 : 1;
-  const std::vector<unsigned char> rows(bytes, bytes + in * out * elem);
-  const std::size_t groups = in / g;
-  for (std::size_t p = 0; p < out / kPanelOutputs; ++p)
-    for (std::size_t q = 0; q < groups; ++q)
-      for (std::size_t j = 0; j < kPanelOutputs; ++j) {
-        unsigned char* dst = bytes + ((p * groups + q) * kPanelOutputs + j) * g * elem;
-        std::memcpy(dst, rows.data() + ((p * kPanelOutputs + j) * in + q * g) * elem, g * elem);
-        if (f == WeightFormat::i8)
-          for (std::size_t k = 0; k < g; ++k) dst[k] = static_cast<unsigned char>(dst[k] ^ 0x80u);  // w + 128
-      }
-}
-
-}  // namespace pamor::nn
+}  // namespace pamor::nn::avx512
 
 #if defined(PAMOR_NN_PANELS512)
 PAMOR_SIMD_BEGIN
@@ -109,16 +63,6 @@ namespace pamor::nn::avx512 {
 inline constexpr std::size_t kPanelPrefetchBytes = PAMOR_NN_PANEL_PREFETCH_BYTES;
 #else
 inline constexpr std::size_t kPanelPrefetchBytes = 8192;
-#endif
-
-// The row loops must be unrolled for the accumulators to stay in registers; GCC does not do it
-// on its own for 10 rows.
-#if defined(__GNUC__) && !defined(__clang__)
-#define PAMOR_NN_UNROLL _Pragma("GCC unroll 16")
-#elif defined(__clang__)
-#define PAMOR_NN_UNROLL _Pragma("unroll")
-#else
-#define PAMOR_NN_UNROLL
 #endif
 
 inline void fma_into(__m512& acc, __m512 a, __m512 b) noexcept {
@@ -287,7 +231,7 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
       break;
     }
 #endif
-    default: break;  // never rearranged on this build (panel_kernel_for)
+    default: break;  // never rearranged on this build (linear_panels.hpp: panel_kernel_for)
   }
 }
 

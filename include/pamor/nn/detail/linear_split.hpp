@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <type_traits>
 
 #include "pamor/nn/thread_pool.hpp"
 
@@ -27,6 +28,26 @@ inline constexpr std::size_t kParallelMinBytes = 128 * 1024;
 #else
 #define PAMOR_NN_NOINLINE
 #endif
+
+// The row loops of the panel kernels must be unrolled for their accumulators to stay in
+// registers; GCC does not do it on its own for 10 rows.
+#if defined(__GNUC__) && !defined(__clang__)
+#define PAMOR_NN_UNROLL _Pragma("GCC unroll 16")
+#elif defined(__clang__)
+#define PAMOR_NN_UNROLL _Pragma("unroll")
+#else
+#define PAMOR_NN_UNROLL
+#endif
+
+/// Rows split into blocks of at most Block that differ by at most one row (11 = 6 + 5, not 10 + 1:
+/// a lone row would be one dependency chain, latency-bound): f(rows_in_block, first_row).
+template <std::size_t Rows, std::size_t Block, class F> inline void for_row_blocks_of(F&& f) noexcept {
+  constexpr std::size_t kBlocks = (Rows + Block - 1) / Block;
+  constexpr std::size_t kSmall = Rows / kBlocks, kLarge = Rows % kBlocks;
+  std::size_t first = 0;
+  for (std::size_t b = 0; b < kLarge; ++b, first += kSmall + 1) f(std::integral_constant<std::size_t, kSmall + 1>{}, first);
+  for (std::size_t b = kLarge; b < kBlocks; ++b, first += kSmall) f(std::integral_constant<std::size_t, kSmall>{}, first);
+}
 
 /// The one compiled copy of rows(begin, end) that the caller and the workers all run. Inlined at
 /// two call sites (serial and pooled), the compiler is free to compile the copies differently
