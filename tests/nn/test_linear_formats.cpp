@@ -40,12 +40,24 @@ double bf16_value(std::uint16_t bits) {
   return double(f);
 }
 
-/// The weight the kernel is meant to use, decoded independently of the kernel.
+/// The weight the kernel is meant to use, decoded independently of the kernel: from torch's rows,
+/// or from panels (a loader may have rearranged a file's matrix) by the documented index formula.
 double weight_value(const nn::LinearWeights& w, std::size_t in, std::size_t o, std::size_t i) {
+  std::size_t at = o * in + i;
+  const std::size_t width = w.layout == nn::WeightLayout::panels32 ? 32 : w.layout == nn::WeightLayout::panels16 ? 16
+                            : w.layout == nn::WeightLayout::panels8 ? 8 : 0;
+  if (width) {
+    const std::size_t g = w.format == nn::WeightFormat::f32 ? 1 : w.format == nn::WeightFormat::bf16 ? 2 : 4;
+    at = ((o / width * (in / g) + i / g) * width + o % width) * g + i % g;
+  }
   switch (w.format) {
-    case nn::WeightFormat::f32: return double(static_cast<const float*>(w.weight)[o * in + i]);
-    case nn::WeightFormat::bf16: return bf16_value(static_cast<const std::uint16_t*>(w.weight)[o * in + i]);
-    case nn::WeightFormat::i8: return double(w.row_scale[o]) * double(static_cast<const std::int8_t*>(w.weight)[o * in + i]);
+    case nn::WeightFormat::f32: return double(static_cast<const float*>(w.weight)[at]);
+    case nn::WeightFormat::bf16: return bf16_value(static_cast<const std::uint16_t*>(w.weight)[at]);
+    case nn::WeightFormat::i8: {
+      const int q = w.layout == nn::WeightLayout::panels32 ? int(static_cast<const std::uint8_t*>(w.weight)[at]) - 128  // stored w + 128
+                                                           : int(static_cast<const std::int8_t*>(w.weight)[at]);
+      return double(w.row_scale[o]) * double(q);
+    }
   }
   return 0.0;
 }
