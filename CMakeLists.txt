@@ -127,7 +127,8 @@ configure_package_config_file(cmake/pamorConfig.cmake.in ${CMAKE_CURRENT_BINARY_
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pamorConfigVersion.cmake
   COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pamorConfig.cmake ${CMAKE_CURRENT_BINARY_DIR}/pamorConfigVersion.cmake
-  cmake/PamorXsimd.cmake cmake/PamorFindMujoco.cmake cmake/PamorFindOffscreenGL.cmake cmake/PamorSimd.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
+  cmake/PamorXsimd.cmake cmake/PamorFindMujoco.cmake cmake/PamorFindOffscreenGL.cmake cmake/PamorSimd.cmake
+  cmake/aarch64-toolchain.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pamor)
 install(DIRECTORY assets/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pamor/assets)
 
 

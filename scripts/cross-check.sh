@@ -3,7 +3,8 @@
 # the results under qemu: the examples and the neural-core tests (tests/nn: the NEON panel and row
 # kernels against PyTorch and a double-precision reference), as ctest runs them, and the pamor
 # tool, whose labels, benchmark and model self-test go through the NEON code paths; the labels must
-# match the native build's.
+# match the native build's. Then packs the Jetson tarball (scripts/package-jetson.sh) and cross-builds
+# a consumer project against the unpacked package, as an integrator would.
 #   scripts/cross-check.sh      (after scripts/test.sh, which leaves the native build in build/)
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -30,6 +31,17 @@ build/tools/pamor label --in $clip --fps 60 --out "$tmp/x86.csv" >/dev/null
 paste -d, "$tmp/arm.csv" "$tmp/x86.csv" | awk -F, 'NR > 1 { n = NF / 2; for (i = 1; i <= n; i++) { d = $i - $(i + n); if (d < 0) d = -d; if (d > m) m = d } }
   END { printf "cross-check: aarch64 labels vs x86-64: max difference %.3g\n", m; exit (m > 1e-9) }'
 "${emu[@]}" build-arm/tools/pamor bench --preset small --primitives 2 | head -2
-# The shipped model on the NEON panel kernels against the PyTorch reference's stored vectors.
-"${emu[@]}" build-arm/tools/pamor info --model weights/pamor-small --selftest | grep -E "^kernel|^self-test"
+# The release tarball, and from it: the packaged tool's self-test of the packaged model (the NEON
+# panel kernels against the PyTorch reference's stored vectors), then an integrator's own cross
+# build against the unpacked package (find_package with the installed toolchain file, a Generator
+# compiled from the headers, dynamically linked), run under qemu.
+scripts/package-jetson.sh build-arm
+pkg=$(ls -d "$PWD"/dist/pamor-*-aarch64-linux | head -1)
+"${emu[@]}" "$pkg/bin/pamor" info --model "$pkg/share/pamor/weights/pamor-small" --selftest | grep -E "^kernel|^self-test"
+toolchain=$(find "$pkg" -name aarch64-toolchain.cmake | head -1)
+cmake -S tests/install/consumer -B build-arm-consumer -G Ninja -DCMAKE_TOOLCHAIN_FILE="$toolchain" -DCMAKE_PREFIX_PATH="$pkg" \
+  -DWITH_GENERATOR=ON >/dev/null
+cmake --build build-arm-consumer
+"${emu[@]}" build-arm-consumer/consumer_kernel | grep "^kernel: panels8"
+"${emu[@]}" build-arm-consumer/consumer_generator "$pkg/share/pamor/weights/pamor-small" | grep "finite, pelvis z plausible"
 echo "cross-check: aarch64 build runs under qemu"
