@@ -135,6 +135,12 @@ template <class Preset> class Generator {
     return std::unique_ptr<Generator>(new Generator(model::ModelFolder::open(dir, options.verify_digests), options));
   }
 
+  /// The Linear kernel this Generator's networks were compiled with (nn::linear_kernel_name() where
+  /// it was instantiated: for the shipped presets, in pamor::generator_presets), e.g. "panels16
+  /// avx2+fma ...". The compile flags choose it (docs/performance.md); nn::faster_kernel_hint()
+  /// says whether the CPU could run a faster one.
+  static const char* kernel_name() noexcept;
+
   // --- prompts -------------------------------------------------------------------------------------
 
   /// Encodes a prompt (encode_prompt()) and makes it the condition from the next primitive on.
@@ -454,6 +460,8 @@ template <class Preset> class Generator {
 // a preset's Generator an explicit instantiation (extern template), a translation unit that calls
 // next() does not instantiate the networks behind it; pamor::generator_presets holds them, compiled
 // once.
+template <class Preset> const char* Generator<Preset>::kernel_name() noexcept { return nn::linear_kernel_name(); }
+
 template <class Preset> const Primitive& Generator<Preset>::next() noexcept {
   return generate([this](std::size_t, float* eps) { rng_.fill_normal(eps, model::kLatentDim); },
                   [this](float* z) { rng_.fill_normal(z, model::kLatentDim); });

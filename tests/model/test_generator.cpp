@@ -117,6 +117,14 @@ void no_allocation_per_primitive(std::size_t threads) {
 #endif
 }
 
+// A generator names the Linear kernel its networks run: this build's (the same flags compiled both).
+TEST(Generator, NamesTheKernelItRuns) {
+  const std::string name = Generator<model::SmallPreset>::kernel_name();
+  std::printf("kernel: %s\n", name.c_str());
+  EXPECT_EQ(name, std::string(nn::linear_kernel_name()));
+  EXPECT_EQ(name.rfind(nn::kPanelOutputs > 0 ? "panels" : "rows", 0), 0u) << name;
+}
+
 TEST(Generator, NoAllocationPerPrimitive) { no_allocation_per_primitive(1); }
 // The counter is global, so an allocation on the pool's worker would count as well.
 TEST(Generator, NoAllocationPerPrimitiveTwoThreads) { no_allocation_per_primitive(2); }

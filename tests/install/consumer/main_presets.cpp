@@ -18,7 +18,8 @@ int main(int argc, char** argv) {
     gen->reset(start);
     const pamor::Primitive& p = gen->next();
     const float z = p.frames[p.frames.size() - 1].root_pos.z();
-    std::printf("presets: %zu frames, pelvis z %s\n", p.frames.size(), z > 0.3f && z < 1.2f ? "plausible" : "implausible");
+    std::printf("presets: %zu frames, pelvis z %s, kernel %s\n", p.frames.size(), z > 0.3f && z < 1.2f ? "plausible" : "implausible",
+                pamor::Generator<pamor::model::SmallPreset>::kernel_name());
     return 0;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "consumer_presets: %s\n", e.what());
