@@ -85,14 +85,9 @@ inline void prefetch_block(const void* block, std::size_t chunk, std::size_t o) 
   _mm_prefetch(static_cast<const char*>(block) + (O * chunk + o) * 64 + kPrefetchBytes, _MM_HINT_T0);
 }
 
-/// Rows split into blocks of at most kRowBlock that differ by at most one row (11 = 6 + 5, not
-/// 10 + 1: a lone row would be one dependency chain, latency-bound): f(rows_in_block, first_row).
+/// Rows in blocks of at most kRowBlock that differ by at most one row (linear_split.hpp).
 template <std::size_t Rows, class F> inline void for_row_blocks(F&& f) noexcept {
-  constexpr std::size_t kBlocks = (Rows + kRowBlock - 1) / kRowBlock;
-  constexpr std::size_t kSmall = Rows / kBlocks, kLarge = Rows % kBlocks;
-  std::size_t first = 0;
-  for (std::size_t b = 0; b < kLarge; ++b, first += kSmall + 1) f(std::integral_constant<std::size_t, kSmall + 1>{}, first);
-  for (std::size_t b = kLarge; b < kBlocks; ++b, first += kSmall) f(std::integral_constant<std::size_t, kSmall>{}, first);
+  simd::for_row_blocks_of<Rows, kRowBlock>(static_cast<F&&>(f));
 }
 
 /// Weight rows [begin, end) in blocks of kOutBlock, then a lone last row: f(rows_in_block, first_row).
