@@ -27,6 +27,7 @@ list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(PamorDependencies)   # Eigen3, xsimd (with Debian's xtl work-around), Threads
 include(PamorWarnings)
 include(PamorSimd)       # PAMOR_NATIVE, pamor_target_simd()
+include(PamorCpuVariants)  # PAMOR_CPU_DISPATCH: one pamor for every x86-64 CPU
 include(PamorPlugins)    # pamor_add_plugin(), pamor_skip_plugin(), what the package config reports
 
 # `cmake --install` before `cmake --build`: stop with a message before anything is copied, rather

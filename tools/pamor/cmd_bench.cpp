@@ -12,11 +12,11 @@
 #include "args.hpp"
 #include "command_table.hpp"
 #include "commands.hpp"
+#include "kernel_description.hpp"
 #include "pamor/diffusion/composer.hpp"
 #include "pamor/io/json.hpp"
 #include "pamor/model/mvae.hpp"
 #include "pamor/model/prior.hpp"
-#include "pamor/nn/kernel_hint.hpp"
 #include "pamor/nn/simd.hpp"
 #include "pamor/nn/thread_pool.hpp"
 #include "random_model.hpp"
@@ -183,16 +183,18 @@ template <class Motion> int run_bench(const std::string& preset, Precision preci
                 "\"ms_per_primitive\":{\"min\":%.3f,\"median\":%.3f,\"max\":%.3f},"
                 "\"weight_bytes_per_primitive\":%.0f,\"read_bandwidth_gbs\":%.3f,"
                 "\"read_bandwidth_gbs_range\":{\"min\":%.3f,\"median\":%.3f,\"max\":%.3f},"
-                "\"floor_ms\":%.3f,\"ratio_to_floor\":%.3f,\"realtime_factor\":%.3f,\"simd\":%s,\"kernel\":%s,\"baselines\":[%s]}\n",
+                "\"floor_ms\":%.3f,\"ratio_to_floor\":%.3f,\"realtime_factor\":%.3f,\"simd\":%s,\"kernel\":%s,\"cpu_variant\":%s,\"baselines\":[%s]}\n",
                 json::quote(preset).c_str(), threads, json::quote(precision_name(precision)).c_str(), primitives, t.min, t.median,
                 t.max, bytes, bw.median, bw.min, bw.median, bw.max, floor_ms, t.median / floor_ms, 400.0 / t.median,
-                json::quote(xsimd::default_arch::name()).c_str(), json::quote(nn::linear_kernel_name()).c_str(), list.c_str());
+                json::quote(xsimd::default_arch::name()).c_str(), json::quote(nn::linear_kernel_name()).c_str(),
+                cpu_variant_note().empty() ? "null" : json::quote(cpu_variant_note()).c_str(), list.c_str());
   } else {
     std::printf("pamor bench: preset %s, %s weights, %zu thread%s, %zu primitives (random weights, every layer its own; SIMD %s)\n",
                 preset.c_str(), precision_name(precision), threads, threads == 1 ? "" : "s", primitives,
                 xsimd::default_arch::name());
     std::printf("  Linear kernel      %s\n", nn::linear_kernel_name());
-    if (const char* hint = nn::faster_kernel_hint()) std::printf("  note               %s\n", hint);
+    if (!cpu_variant_note().empty()) std::printf("  CPU variant        %s\n", cpu_variant_note().c_str());
+    if (const char* hint = kernel_hint()) std::printf("  note               %s\n", hint);
     std::printf("  ms per primitive   min %.1f  median %.1f  max %.1f   real-time factor %.2f (400 ms of motion each)\n", t.min,
                 t.median, t.max, 400.0 / t.median);
     std::printf("  weights streamed   %.3f GB per primitive, %.1f GB/s achieved at the median\n", bytes / 1e9,

@@ -22,6 +22,7 @@
 #include "args.hpp"
 #include "command_table.hpp"
 #include "commands.hpp"
+#include "kernel_description.hpp"
 #include "model_preset.hpp"
 #include "pamor/dds/g1_link.hpp"
 #include "pamor/generator_presets.hpp"
@@ -203,6 +204,7 @@ template <class Preset> int run_g1(const Args& args, const G1Settings& s) {
   std::printf("g1: %s on %s at %s Hz, %s; robot at mode_machine %u%s; start ramp >= %s s\n", dds::command_topic(s.mode), where.c_str(),
               number_text(s.rate).c_str(), s.model.c_str(), unsigned(state.mode_machine), link.peer_is_simulator() ? " (pamor sim)" : "",
               number_text(safety.config().start_ramp_s).c_str());
+  std::printf("g1: kernel %s\n", kernel_description().c_str());
   std::fflush(stdout);
   stdin_commands.start();
 #if defined(PAMOR_HAVE_LCM)

@@ -16,6 +16,7 @@
 #include "args.hpp"
 #include "command_table.hpp"
 #include "commands.hpp"
+#include "kernel_description.hpp"
 #include "model_preset.hpp"
 #include "pamor/generator_presets.hpp"
 #include "pamor/lcm/command_receiver.hpp"
@@ -78,7 +79,7 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
 
   std::unique_ptr<runtime::Player<Preset>> player = runtime::Player<Preset>::load(s.model, opt);
   lcm::LcmFrameSink frames(publisher, s.frame_channel);
-  lcm::LcmStatusSink status(publisher, s.model, s.status_channel);
+  lcm::LcmStatusSink status(publisher, s.model, s.status_channel, kernel_description());
   TelemetryQueue printed;
   lcm::LcmCommandReceiver receiver(subscriber, player->open_port(), s.command_channel);
 
@@ -90,6 +91,7 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
 
   std::printf("serving %s at %s Hz on %s: frames %s, status %s, commands %s\n", s.model.c_str(), number_text(opt.rate_hz).c_str(),
               s.url.c_str(), s.frame_channel.c_str(), s.status_channel.c_str(), s.command_channel.c_str());
+  std::printf("kernel %s\n", kernel_description().c_str());
   std::fflush(stdout);
   receiver.start();
   player->start();

@@ -8,10 +8,10 @@
 #include <sys/stat.h>
 
 #include "args.hpp"
+#include "kernel_description.hpp"
 #include "model_commands.hpp"
 #include "pamor/affect/va_stats.hpp"
 #include "pamor/generator_presets.hpp"  // Generator<the shipped presets>: compiled once, in src/
-#include "pamor/nn/kernel_hint.hpp"
 #include "pamor/selftest.hpp"
 
 namespace pamor::cli {
@@ -66,7 +66,8 @@ template <class Preset> int run_info(const Args& args) {
               double(m.default_guidance.text), double(m.default_guidance.valence), double(m.default_guidance.arousal),
               m.default_guidance.affect_steps, model::kSampleSteps, double(m.default_guidance.rescale));
   std::printf("kernel     %s; xsimd %s (this binary's build)\n", nn::linear_kernel_name(), xsimd::default_arch::name());
-  if (const char* hint = nn::faster_kernel_hint()) std::fprintf(stderr, "%s\n", hint);
+  if (!cpu_variant_note().empty()) std::printf("cpu        %s\n", cpu_variant_note().c_str());
+  if (const char* hint = kernel_hint()) std::fprintf(stderr, "%s\n", hint);
   if (m.actions.empty()) std::printf("actions    (not stated)\n");
   else std::printf("actions    %zu, with the prompts trained on (the first is the canonical one)\n", m.actions.size());
   for (const model::ModelAction& a : m.actions) {

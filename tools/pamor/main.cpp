@@ -7,6 +7,7 @@
 #include "args.hpp"
 #include "command_table.hpp"
 #include "commands.hpp"
+#include "kernel_description.hpp"
 #include "pamor/util/error.hpp"
 
 namespace {
@@ -34,9 +35,7 @@ void print_overview() {
   std::printf("\nRun 'pamor <command> --help' for a command's options.\n");
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
+int run(int argc, char** argv) {
   if (argc < 2 || !std::strcmp(argv[1], "--help") || !std::strcmp(argv[1], "-h") || !std::strcmp(argv[1], "help")) {
     print_overview();
     return argc < 2 ? 2 : 0;
@@ -66,3 +65,16 @@ int main(int argc, char** argv) {
   print_overview();
   return 2;
 }
+
+}  // namespace
+
+#if defined(PAMOR_CLI_MODULE)
+// The entry a dispatching launcher (launcher.cpp) calls in the variant it chose; module.map keeps
+// every other symbol of the module to itself.
+extern "C" __attribute__((visibility("default"))) int pamor_cli_main(int argc, char** argv, const char* cpu_variant) {
+  pamor::cli::cpu_variant_note() = cpu_variant ? cpu_variant : "";
+  return run(argc, argv);
+}
+#else
+int main(int argc, char** argv) { return run(argc, argv); }
+#endif

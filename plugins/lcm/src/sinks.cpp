@@ -30,11 +30,12 @@ void LcmFrameSink::on_frame(const runtime::StreamFrame& frame) noexcept {
   (publish_encoded(*lcm_, channel_, msg_, buffer_) ? published_ : failed_).fetch_add(1, std::memory_order_relaxed);
 }
 
-LcmStatusSink::LcmStatusSink(::lcm::LCM& lcm, const std::string& model, std::string channel)
+LcmStatusSink::LcmStatusSink(::lcm::LCM& lcm, const std::string& model, std::string channel, const std::string& kernel)
     : lcm_(&lcm), channel_(std::move(channel)) {
   if (!lcm.good()) throw Error("LCM: the status sink's LCM instance failed to initialise");
   if (channel_.empty()) throw Error("LCM: the status channel name is empty");
-  msg_.model = model;  // fixed from here on, and with it the encoded size
+  msg_.model = model;  // both fixed from here on, and with them the encoded size
+  msg_.kernel = kernel;
   buffer_.resize(std::size_t(msg_.getEncodedSize()));
 }
 

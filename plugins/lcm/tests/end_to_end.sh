@@ -51,6 +51,7 @@ kill -INT $logger_pid
 wait $logger_pid
 [ $serve_rc -eq 0 ] || fail "serve exited with $serve_rc on SIGTERM (expected 0)"
 grep -q '^stopped (signal)' "$WORK/serve.out" || fail "serve did not report a stop by signal"
+grep -qE '^kernel (panels|rows)' "$WORK/serve.out" || fail "serve did not say which Linear kernel it runs"
 
 "$PAMOR" log2csv "$LOG" --out "$WORK/motion.csv" --stream "$WORK/stream.csv" >"$WORK/log2csv.out" 2>&1 ||
   fail "log2csv: $(cat "$WORK/log2csv.out")"

@@ -123,7 +123,7 @@ TEST_F(lcm_memq, frame_round_trip) {
 TEST_F(lcm_memq, status_round_trip) {
   Capture cap;
   lcm_.subscribe("MY_STATUS", &Capture::on_status, &cap);
-  pl::LcmStatusSink sink(lcm_, "weights/pamor-small", "MY_STATUS");
+  pl::LcmStatusSink sink(lcm_, "weights/pamor-small", "MY_STATUS", "panels16 avx2+fma");
   runtime::PlayerStatus s;
   s.rate_hz = 50.0;
   s.frames = 200, s.primitives = 11, s.deadline_misses = 1;
@@ -148,6 +148,7 @@ TEST_F(lcm_memq, status_round_trip) {
   EXPECT_EQ(m.state, 2);
   EXPECT_EQ(m.valence, -0.5f);
   EXPECT_EQ(m.arousal_measured, 0.6f);
+  EXPECT_EQ(m.kernel, "panels16 avx2+fma");
   EXPECT_EQ(m.model, "weights/pamor-small");
   EXPECT_EQ(lcm_.handleTimeout(0), 0) << "on_primitive published something";
 }

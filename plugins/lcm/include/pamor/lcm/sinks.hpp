@@ -39,8 +39,9 @@ class LcmFrameSink final : public runtime::FrameSink {
 
 class LcmStatusSink final : public runtime::StatusSink {
  public:
-  /// `model` goes into every status_t (the folder served); it fixes the encoded size.
-  LcmStatusSink(::lcm::LCM& lcm, const std::string& model, std::string channel = kStatusChannel);
+  /// `model` (the folder served) and `kernel` (what generates it, e.g. nn::linear_kernel_name())
+  /// go into every status_t; they fix the encoded size.
+  LcmStatusSink(::lcm::LCM& lcm, const std::string& model, std::string channel = kStatusChannel, const std::string& kernel = "");
   /// Nothing is sent per primitive: status_t carries its numbers, published by on_status().
   void on_primitive(const runtime::PrimitiveTelemetry&) noexcept override {}
   void on_status(const runtime::PlayerStatus& status) noexcept override;

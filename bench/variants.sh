@@ -1,0 +1,46 @@
+#!/bin/bash
+# The CPU variants of a dispatching pamor (PAMOR_CPU_DISPATCH=ON; each forced with PAMOR_CPU) and,
+# optionally, a pamor compiled for this machine (-march=native), back to back in rounds: what the
+# one-binary build costs against a native one, per variant. One JSON object per run, then a summary
+# (median of the runs' medians, range, ratio to each run's own floor). Variants the CPU lacks are
+# refused by the launcher and reported as skipped.
+#
+#   bench/variants.sh [--rounds N] DISPATCH_PAMOR [NATIVE_PAMOR]
+#   e.g. bench/variants.sh --rounds 3 build-dispatch/tools/pamor build/tools/pamor
+set -euo pipefail
+rounds=3
+[ "${1:-}" = --rounds ] && { rounds=$2; shift 2; }
+dispatch=${1:?usage: bench/variants.sh [--rounds N] DISPATCH_PAMOR [NATIVE_PAMOR]}
+native=${2:-}
+variants=$(ls "$(dirname "$dispatch")"/pamor-cli-*.so 2>/dev/null | sed 's/.*pamor-cli-//; s/\.so$//' | sort)
+[ -n "$variants" ] || { echo "variants.sh: no pamor-cli-*.so beside $dispatch (configure with -DPAMOR_CPU_DISPATCH=ON)" >&2; exit 2; }
+out=$(mktemp)
+trap 'rm -f "$out"' EXIT
+echo "# $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) CPUs"
+for round in $(seq 1 "$rounds"); do
+  for cfg in "paper 1 fp32" "small 1 fp32"; do
+    read -r preset threads precision <<< "$cfg"
+    for v in $variants ${native:+native}; do
+      if [ "$v" = native ]; then cmd=("$native"); else cmd=(env PAMOR_CPU="$v" "$dispatch"); fi
+      if ! json=$("${cmd[@]}" bench --preset "$preset" --threads "$threads" --precision "$precision" --primitives 10 --json 2>/dev/null | tail -1); then
+        echo "# $v: skipped (this CPU lacks it)"; continue
+      fi
+      echo "{\"round\": $round, \"build\": \"$v\", \"utc\": \"$(date -u +%H:%M:%S)\", \"load\": $(cut -d' ' -f1 /proc/loadavg), \"bench\": $json}" | tee -a "$out"
+    done
+  done
+done
+/usr/bin/python3 - "$out" <<'PY'
+import json, statistics, sys
+from collections import defaultdict
+runs = defaultdict(list)
+for line in open(sys.argv[1]):
+    r = json.loads(line)
+    runs[(r["bench"]["preset"], r["build"])].append(r["bench"])
+print("\nsummary: median ms per primitive (range of the runs' medians) | median ratio to floor | Linear kernel")
+for key in sorted(runs):
+    v = runs[key]
+    med = [b["ms_per_primitive"]["median"] for b in v]
+    ratio = [b["ratio_to_floor"] for b in v]
+    print("  %-5s %-12s %7.1f ms (%.1f-%.1f) | %.2f x floor | %s" % (key[0], key[1], statistics.median(med), min(med), max(med),
+          statistics.median(ratio), v[0]["kernel"]))
+PY

@@ -1,0 +1,74 @@
+// The dispatching launcher's view of the CPU (tools/pamor/cpu_variants.hpp): CPUID and XGETBV
+// against what the Linux kernel reports in /proc/cpuinfo, and the variant table's rules on
+// hand-made feature sets.
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+
+#include "cpu_variants.hpp"
+
+namespace cli = pamor::cli;
+
+namespace {
+
+std::set<std::string> proc_cpuinfo_flags() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("flags", 0) == 0) {
+      std::istringstream words(line.substr(line.find(':') + 1));
+      std::set<std::string> out;
+      for (std::string w; words >> w;) out.insert(w);
+      return out;
+    }
+  return {};
+}
+
+}  // namespace
+
+TEST(CpuVariants, DetectionAgreesWithTheKernelsFlags) {
+  const std::set<std::string> flags = proc_cpuinfo_flags();
+  if (flags.empty()) GTEST_SKIP() << "no flags line in /proc/cpuinfo";
+  // The kernel lists a feature only where the OS enables its registers, as detect_cpu() does.
+  const struct {
+    cli::CpuFeature feature;
+    const char* flag;
+  } names[] = {{cli::kSse2, "sse2"},         {cli::kAvx2, "avx2"},         {cli::kFma, "fma"},
+               {cli::kAvx512f, "avx512f"},   {cli::kAvx512bw, "avx512bw"}, {cli::kAvx512cd, "avx512cd"},
+               {cli::kAvx512dq, "avx512dq"}, {cli::kAvx512vl, "avx512vl"}, {cli::kAvx512vnni, "avx512_vnni"},
+               {cli::kAvx512bf16, "avx512_bf16"}};
+  const cli::CpuFeatures cpu = cli::detect_cpu();
+  for (const auto& n : names) EXPECT_EQ((cpu & n.feature) != 0, flags.count(n.flag) == 1) << n.flag;
+  std::printf("this CPU: %s\n", cli::feature_names(cpu).c_str());
+}
+
+TEST(CpuVariants, EachVariantNeedsWhatTheSlowerOnesNeed) {
+  // Fastest first, and each one's requirements include the next one's: a CPU that runs a variant
+  // runs every slower one.
+  const std::size_t n = sizeof cli::kCpuVariants / sizeof cli::kCpuVariants[0];
+  for (std::size_t i = 0; i + 1 < n; ++i)
+    EXPECT_EQ(cli::kCpuVariants[i].requires & cli::kCpuVariants[i + 1].requires, cli::kCpuVariants[i + 1].requires)
+        << cli::kCpuVariants[i].name;
+  EXPECT_STREQ(cli::kCpuVariants[n - 1].name, "x86-64");
+  EXPECT_EQ(cli::kCpuVariants[n - 1].requires, cli::CpuFeatures(cli::kSse2));
+}
+
+TEST(CpuVariants, MissingFeaturesAreNamed) {
+  const cli::CpuVariant* avx2 = cli::find_cpu_variant("avx2");
+  const cli::CpuVariant* bf16 = cli::find_cpu_variant("avx512-bf16");
+  ASSERT_NE(avx2, nullptr);
+  ASSERT_NE(bf16, nullptr);
+  EXPECT_EQ(cli::find_cpu_variant("avx3"), nullptr);
+  const cli::CpuFeatures haswell = cli::kSse2 | cli::kAvx2 | cli::kFma;
+  EXPECT_EQ(cli::missing_features(*avx2, haswell), "");
+  EXPECT_EQ(cli::missing_features(*avx2, cli::kSse2 | cli::kAvx2), "fma");  // AVX2 without FMA: not enough
+  EXPECT_EQ(cli::missing_features(*bf16, haswell), "avx512f avx512bw avx512cd avx512dq avx512vl avx512vnni avx512bf16");
+  const cli::CpuFeatures icelake = haswell | cli::kAvx512f | cli::kAvx512bw | cli::kAvx512cd | cli::kAvx512dq |
+                                   cli::kAvx512vl | cli::kAvx512vnni;  // VNNI, no BF16
+  EXPECT_EQ(cli::missing_features(*bf16, icelake), "avx512bf16");
+  EXPECT_EQ(cli::missing_features(*cli::find_cpu_variant("avx512"), icelake), "");
+  EXPECT_EQ(cli::feature_names(haswell), "sse2 avx2 fma");
+}
