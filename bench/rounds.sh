@@ -37,20 +37,4 @@ for round in $(seq 1 "$rounds"); do
   done
 done
 
-/usr/bin/python3 - "$out" <<'EOF'
-import json, statistics, sys
-from collections import defaultdict
-runs = defaultdict(list)
-for line in open(sys.argv[1]):
-    r = json.loads(line)
-    b = r["bench"]
-    runs[(b["preset"], b["threads"], b["precision"], r["build"])].append(b)
-print("\nsummary over the rounds: median ms per primitive (range of the runs' medians) | median ratio to floor (range)")
-for key in sorted(runs):
-    v = runs[key]
-    med = [b["ms_per_primitive"]["median"] for b in v]
-    ratio = [b["ratio_to_floor"] for b in v]
-    print("  %-5s %s thr %-4s %-8s %7.1f ms (%.1f-%.1f) | %.2f x floor (%.2f-%.2f)" % (
-        key[0], key[1], key[2], key[3], statistics.median(med), min(med), max(med),
-        statistics.median(ratio), min(ratio), max(ratio)))
-EOF
+/usr/bin/python3 "$(dirname "$0")/summarize.py" "$out"

@@ -29,18 +29,4 @@ for round in $(seq 1 "$rounds"); do
     done
   done
 done
-/usr/bin/python3 - "$out" <<'PY'
-import json, statistics, sys
-from collections import defaultdict
-runs = defaultdict(list)
-for line in open(sys.argv[1]):
-    r = json.loads(line)
-    runs[(r["bench"]["preset"], r["build"])].append(r["bench"])
-print("\nsummary: median ms per primitive (range of the runs' medians) | median ratio to floor | Linear kernel")
-for key in sorted(runs):
-    v = runs[key]
-    med = [b["ms_per_primitive"]["median"] for b in v]
-    ratio = [b["ratio_to_floor"] for b in v]
-    print("  %-5s %-12s %7.1f ms (%.1f-%.1f) | %.2f x floor | %s" % (key[0], key[1], statistics.median(med), min(med), max(med),
-          statistics.median(ratio), v[0]["kernel"]))
-PY
+/usr/bin/python3 "$(dirname "$0")/summarize.py" "$out"
