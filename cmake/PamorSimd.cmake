@@ -2,9 +2,10 @@
 #
 # xsimd picks its instruction set at compile time from the compiler's target flags, so the flags
 # decide between SSE2 (the x86-64 default), AVX2 and AVX-512. PAMOR_NATIVE=ON (the default for the
-# project's own build) compiles for the building machine with -march=native on x86. Cross builds
-# (the Jetson, cmake/aarch64-toolchain.cmake) get nothing here: the toolchain's -mcpu already names
-# the target and NEON is part of aarch64's baseline.
+# project's own build) compiles for the building machine: -march=native on x86, -mcpu=native on
+# aarch64 (NEON is baseline there; native adds the dot products the int8 kernel uses). Cross
+# builds (the Jetson, cmake/aarch64-toolchain.cmake) get nothing here: the toolchain's -mcpu
+# already names the target.
 #
 #   include(${PROJECT_SOURCE_DIR}/cmake/PamorSimd.cmake)
 #   pamor_target_simd(<target> [PUBLIC])
@@ -13,7 +14,7 @@
 # the Generator it compiles depends on them).
 include_guard(GLOBAL)
 
-option(PAMOR_NATIVE "Compile the neural core for this machine's CPU (-march=native on x86)" ON)
+option(PAMOR_NATIVE "Compile the neural core for this machine's CPU (-march=native on x86, -mcpu=native on aarch64)" ON)
 
 function(pamor_target_simd target)
   set(scope PRIVATE)
@@ -23,16 +24,20 @@ function(pamor_target_simd target)
   if(NOT PAMOR_NATIVE OR CMAKE_CROSSCOMPILING)
     return()
   endif()
-  if(NOT CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
     return()
   endif()
-  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  if(CMAKE_SYSTEM_PROCESSOR MATCHES "^(x86_64|AMD64|amd64|i.86)$")
+    set(flag -march=native)
+  elseif(CMAKE_SYSTEM_PROCESSOR MATCHES "^(aarch64|arm64|ARM64)$")
+    set(flag -mcpu=native)  # NEON is baseline; this adds e.g. the dot products (int8 on sdot)
+  else()
     return()
   endif()
   get_target_property(type ${target} TYPE)
   if(type STREQUAL "INTERFACE_LIBRARY")
-    target_compile_options(${target} INTERFACE -march=native)
+    target_compile_options(${target} INTERFACE ${flag})
   else()
-    target_compile_options(${target} ${scope} -march=native)
+    target_compile_options(${target} ${scope} ${flag})
   endif()
 endfunction()

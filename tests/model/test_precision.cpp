@@ -63,7 +63,8 @@ TEST(WeightPrecision, TenPrimitiveRolloutDeviation) {
     // MVAE: 10 layers x 4 matrices + 6 in/out; each prior: 4 x 4 + 6; text encoder (2 layers): 2 x 4
     EXPECT_EQ(converted, (10u * 4u + 6u) + 3u * (4u * 4u + 6u) + 2u * 4u);
     const Deviation d = compare(reference, rollout(dir));
-    const bool isa = nn::linear_uses_isa_kernel(p == cli::Precision::bf16 ? nn::WeightFormat::bf16 : nn::WeightFormat::i8);
+    const nn::WeightFormat f = p == cli::Precision::bf16 ? nn::WeightFormat::bf16 : nn::WeightFormat::i8;
+    const bool isa = nn::linear_uses_isa_kernel(f) || nn::panel_quantises_inputs(f);
     std::printf("%s vs fp32 over 10 primitives (80 frames x 29 joints), %s: max %.4f rad, mean %.5f rad\n",
                 cli::precision_name(p), isa ? "ISA kernel (inputs rounded too)" : "portable kernel (weights rounded only)", d.max_rad, d.mean_rad);
     EXPECT_GT(d.max_rad, 0.0);                    // the weights really changed

@@ -111,7 +111,7 @@ std::vector<double> isa_inputs(nn::WeightFormat f, const float* x, std::size_t r
 
 /// What linear_forward must give: the reference over the inputs its kernel really multiplies.
 std::vector<double> kernel_reference(const nn::LinearWeights& w, const float* x, std::size_t rows, std::size_t in, std::size_t out) {
-  if (!nn::linear_uses_isa_kernel(w.format)) return reference(w, x, rows, in, out);
+  if (!nn::linear_quantises_inputs(w)) return reference(w, x, rows, in, out);
   const std::vector<double> xv = isa_inputs(w.format, x, rows, in);
   std::vector<double> y(rows * out);
   for (std::size_t r = 0; r < rows; ++r)
@@ -141,9 +141,12 @@ void check_golden_formats(pamor::io::SafeTensors& f, const std::string& tag) {
     const nn::Linear<In, Out> linear(w);
     linear(x, y);
     EXPECT_TRUE(relatively_close(y.data(), kernel_reference(w, x.data(), Rows, In, Out).data(), y.kSize, 1e-5)) << tag << " " << format;
+    // The portable kernel multiplies the inputs as they are; weights the loader put in panels go
+    // to the panel kernel whichever is called.
     nn::FixedMatrix<Rows, Out> portable;
     nn::linear_forward_portable<Rows, In, Out>(w, x.data(), portable.data());
-    EXPECT_TRUE(relatively_close(portable.data(), reference(w, x.data(), Rows, In, Out).data(), y.kSize, 1e-5)) << tag << " " << format;
+    const auto want = w.layout == nn::WeightLayout::rows ? reference(w, x.data(), Rows, In, Out) : kernel_reference(w, x.data(), Rows, In, Out);
+    EXPECT_TRUE(relatively_close(portable.data(), want.data(), y.kSize, 1e-5)) << tag << " " << format;
     // The rounded weights really are what was used: torch's fp32 result is measurably different.
     if (In > 1) {
       EXPECT_GT(relative_error(y.data(), torch_fp32, y.kSize), 1e-4) << tag << " " << format;
@@ -219,7 +222,7 @@ template <std::size_t Rows, std::size_t In, std::size_t Out> void check_random(s
     EXPECT_TRUE(all_finite(y));
     EXPECT_TRUE(relatively_close(y.data(), kernel_reference(w, x.data(), Rows, In, Out).data(), y.size(), 1e-5))
         << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
-    if (nn::linear_uses_isa_kernel(format) && In > 1) {
+    if (nn::linear_quantises_inputs(w) && In > 1) {
       // Rounding the inputs costs a little and only a little: 8-bit mantissas (bf16) or 127 levels
       // per row (int8), over In products of unit-scale random numbers. A kernel that skipped the
       // rounding would pass the check above only by luck, so require it to be visible, too.
@@ -386,8 +389,8 @@ template <std::size_t Rows, std::size_t In, std::size_t Out> void check_panels(s
     std::fill(y.begin(), y.end(), 0.0f);
     nn::Linear<In, Out>(packed.view).template forward<Rows>(x.data(), y.data());
     EXPECT_TRUE(all_finite(y));
-    // The same numbers the row kernel's rule gives (rounded / quantised inputs for bf16 / int8).
-    EXPECT_TRUE(relatively_close(y.data(), kernel_reference(rows, x.data(), Rows, In, Out).data(), y.size(), 1e-5))
+    // The same numbers as the documented rule (inputs rounded / quantised where the kernel does).
+    EXPECT_TRUE(relatively_close(y.data(), kernel_reference(packed.view, x.data(), Rows, In, Out).data(), y.size(), 1e-5))
         << "panels " << Rows << " x " << In << " -> " << Out << " " << nn::weight_format_name(format);
     // Split over a pool: the same bits.
     serial = y;
@@ -407,6 +410,36 @@ TEST(LinearPanels, MatchTheReferenceAtTheModelsShapes) {
   check_panels<77, 256, 1024>(55);  // a CLIP sequence: several row groups
   check_panels<3, 130, 64>(56);     // 130 inputs: fp32 and bf16 groups fit, int8's quads do not
   check_panels<7, 1, 32>(57);       // one input: fp32 only
+}
+
+// The quantisation edges of Int8InputQuantisationEdges, for weights in panels: a row of zeros gives
+// the bias, a NaN gives NaN, an inf gives a non-finite output, the other rows are unaffected (the
+// int8 panels quantise the inputs on AVX-512 VNNI and NEON sdot; elsewhere they multiply in fp32).
+TEST(LinearPanels, InputEdgesInPanels) {
+  constexpr std::size_t kIn = 64, kOut = 32, kRows = 4;
+  const RandomLinear lin(kIn, kOut, 60);
+  std::vector<float> x(kRows * kIn), y(kRows * kOut);
+  std::mt19937 gen(61);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (float& v : x) v = normal(gen);
+  std::fill(x.begin(), x.begin() + kIn, 0.0f);               // row 0: zeros
+  x[1 * kIn + 63] = std::numeric_limits<float>::infinity();  // row 1: an inf in the last group
+  x[2 * kIn + 5] = std::numeric_limits<float>::quiet_NaN();  // row 2: a NaN
+  std::size_t tested = 0;
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
+    if (!nn::panels_available(format, kIn, kOut)) continue;
+    const PanelCopy packed(lin.view(format), kIn, kOut);
+    nn::Linear<kIn, kOut>(packed.view).forward<kRows>(x.data(), y.data());
+    for (std::size_t o = 0; o < kOut; ++o) {
+      EXPECT_FLOAT_EQ(y[o], lin.bias[o]) << nn::weight_format_name(format);
+      EXPECT_FALSE(std::isfinite(y[kOut + o])) << nn::weight_format_name(format);
+      EXPECT_TRUE(std::isnan(y[2 * kOut + o])) << nn::weight_format_name(format);
+    }
+    const auto want = kernel_reference(packed.view, x.data() + 3 * kIn, 1, kIn, kOut);
+    EXPECT_TRUE(relatively_close(y.data() + 3 * kOut, want.data(), kOut, 1e-5)) << nn::weight_format_name(format);
+    ++tested;
+  }
+  std::printf("panel formats tested: %zu\n", tested);
 }
 
 // Which matrices are rearranged: only whole panels and whole input groups, and only where the
@@ -477,7 +510,7 @@ TEST(LinearPanels, LoaderRearrangesInPlaceOnce) {
     std::normal_distribution<float> normal(0.0f, 1.0f);
     for (float& v : x) v = normal(gen);
     nn::Linear<kIn, kOut>(b).forward<kRows>(x.data(), y.data());
-    EXPECT_TRUE(relatively_close(y.data(), kernel_reference(rows, x.data(), kRows, kIn, kOut).data(), y.size(), 1e-5))
+    EXPECT_TRUE(relatively_close(y.data(), kernel_reference(b, x.data(), kRows, kIn, kOut).data(), y.size(), 1e-5))
         << nn::weight_format_name(format);
     if (nn::panels_available(format, kIn, kOut)) {
       EXPECT_EQ(a.layout, nn::kPanelLayout);
@@ -589,9 +622,16 @@ TEST(ThreadPool, AWorkerDescheduledMidItemHoldsUpOneJobThenTheCallerGoesOnAlone)
 // Which kernels this build runs (printed, so a log shows whether the ISA paths were tested). The
 // native build on an AVX512-BF16 / VNNI machine must use them: -march=native there defines the macros.
 TEST(LinearFormats, IsaKernelsInUse) {
-  std::printf("bf16: %s kernel, int8: %s kernel\n", nn::linear_uses_isa_kernel(nn::WeightFormat::bf16) ? "AVX512-BF16" : "portable",
-              nn::linear_uses_isa_kernel(nn::WeightFormat::i8) ? "AVX512-VNNI" : "portable");
+  std::printf("bf16: %s kernel, int8: %s kernel; panels quantise: bf16 %s, int8 %s\n",
+              nn::linear_uses_isa_kernel(nn::WeightFormat::bf16) ? "AVX512-BF16" : "portable",
+              nn::linear_uses_isa_kernel(nn::WeightFormat::i8) ? "AVX512-VNNI" : "portable",
+              nn::panel_quantises_inputs(nn::WeightFormat::bf16) ? "yes" : "no", nn::panel_quantises_inputs(nn::WeightFormat::i8) ? "yes" : "no");
   EXPECT_FALSE(nn::linear_uses_isa_kernel(nn::WeightFormat::f32));
+  EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::f32));
+#if defined(__aarch64__) && defined(__ARM_FEATURE_DOTPROD) && !defined(PAMOR_NN_PORTABLE_ONLY)
+  EXPECT_TRUE(nn::panel_quantises_inputs(nn::WeightFormat::i8));  // sdot
+  EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::bf16));
+#endif
 #if defined(__AVX512VNNI__) && defined(__AVX512BW__)
   EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::i8));
 #endif

@@ -310,6 +310,14 @@ inline constexpr bool linear_uses_isa_kernel(WeightFormat f) noexcept {
   return false;
 }
 
+/// Whether linear_forward on these weights rounds or quantises the inputs (the ISA kernels of
+/// linear_kernel_avx512.hpp and the panel kernels that do: linear_panels.hpp), so that its results
+/// are those of the stored weights times the rounded inputs, not the inputs as they are.
+inline constexpr bool linear_quantises_inputs(const LinearWeights& w) noexcept {
+  if (w.layout != WeightLayout::rows && w.layout == kPanelLayout) return panel_quantises_inputs(w.format);
+  return linear_uses_isa_kernel(w.format);
+}
+
 /// The portable kernel (xsimd, fp32 arithmetic on widened weights) whatever the target: what
 /// linear_forward falls back to, callable on its own so tests cover it on every machine.
 /// Weights in panels (kPanelLayout, only ever made where a panel kernel exists) always go to the

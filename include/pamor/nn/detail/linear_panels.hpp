@@ -2,6 +2,7 @@
 //
 //   kPanelOutputs / kPanelLayout            the panel width this build packs for (0 / rows: none)
 //   panel_kernel_for(format)                whether a panel kernel multiplies this format here
+//   panel_quantises_inputs(format)          whether it rounds / quantises the inputs to do so
 //   panels_available(format, in, out)       whether an In x Out matrix is rearranged into panels
 //   pack_panels(format, in, out, bytes)     [out, in] rows -> this build's panels, in place
 //   linear_panels<Rows, In, Out>(w, x, y, pool)   the product on weights in this build's panels
@@ -10,7 +11,9 @@
 //   AVX-512F + BW      panels of 32 (linear_panels_avx512.hpp): fp32; bf16 with AVX512-BF16;
 //                      int8 with AVX512-VNNI (both round or quantise the inputs)
 //   AVX2 + FMA         panels of 16 (linear_panels_vector.hpp): every format, in fp32
-//   aarch64 NEON       panels of 8 (linear_panels_vector.hpp): every format, in fp32
+//   aarch64 NEON       panels of 8 (linear_panels_vector.hpp): fp32 and bf16 in fp32; int8 with
+//                      sdot where the target has the dot-product instructions (quantising the
+//                      inputs, as AVX512-VNNI), otherwise in fp32
 //   otherwise (SSE2)   none: the row kernels of linear_kernel.hpp
 // A matrix whose shape the panels do not fit (Out not a multiple of the width, In not of the
 // format's group) stays in rows on every build.
@@ -58,6 +61,19 @@ inline constexpr bool panel_kernel_for(WeightFormat f) noexcept {
 #endif
 }
 
+/// Whether this build's panel kernel for format f rounds or quantises the inputs too (AVX-512
+/// bf16 and int8, NEON int8 on sdot) rather than multiplying them as they are, in fp32.
+inline constexpr bool panel_quantises_inputs(WeightFormat f) noexcept {
+#if defined(PAMOR_NN_PANELS512)
+  return f != WeightFormat::f32 && panel_kernel_for(f);
+#elif defined(PAMOR_NN_SDOT_NEON)
+  return f == WeightFormat::i8;
+#else
+  (void)f;
+  return false;
+#endif
+}
+
 /// Whether an In x Out matrix of format f is rearranged into panels on this build.
 inline constexpr bool panels_available(WeightFormat f, std::size_t in, std::size_t out) noexcept {
   constexpr std::size_t width = kPanelOutputs > 0 ? kPanelOutputs : 1;  // never 0 in a modulo
@@ -83,6 +99,8 @@ inline const char* linear_kernel_name() noexcept {
   return "panels32 avx512 (fp32 fma, int8 vpdpbusd; bf16 rows)";
 #elif defined(PAMOR_NN_PANELS512)
   return "panels32 avx512 (fp32 fma; bf16, int8 rows)";
+#elif defined(PAMOR_NN_PANELS_VECTOR) && defined(PAMOR_NN_SDOT_NEON)
+  return "panels8 neon (fp32 fma, bf16 widened to fp32, int8 sdot)";
 #elif defined(PAMOR_NN_PANELS_VECTOR) && XSIMD_WITH_NEON64
   return "panels8 neon (every format widened to fp32)";
 #elif defined(PAMOR_NN_PANELS_VECTOR)

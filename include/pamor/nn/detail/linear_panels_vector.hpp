@@ -11,7 +11,8 @@
 // once.
 //
 // Every format is multiplied in fp32, as the portable row kernel does (the same numbers up to the
-// order of the additions; bf16 and int8 inputs are not rounded): a 32-bit lane of a weight vector
+// order of the additions; bf16 and int8 inputs are not rounded), except int8 on an aarch64 target
+// with the dot-product instructions (sdot, at the end of this file): a 32-bit lane of a weight vector
 // holds one output's G consecutive inputs (G = 1 fp32, 2 bf16, 4 int8), and phase k of the vector,
 // the lanes' k-th weights widened to fp32 by shifts, meets input G g + k broadcast:
 //
@@ -27,6 +28,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <type_traits>
 
 #include "pamor/nn/detail/linear_split.hpp"
@@ -40,6 +42,11 @@
 #if !defined(PAMOR_NN_PORTABLE_ONLY) && (defined(__GNUC__) || defined(__clang__)) && \
     ((XSIMD_WITH_AVX2 && XSIMD_WITH_FMA3_AVX2 && !XSIMD_WITH_AVX512F) || XSIMD_WITH_NEON64)
 #define PAMOR_NN_PANELS_VECTOR 1
+#endif
+// int8 panels on sdot (below) where the aarch64 target has the dot-product instructions.
+#if defined(PAMOR_NN_PANELS_VECTOR) && XSIMD_WITH_NEON64 && defined(__ARM_FEATURE_DOTPROD)
+#define PAMOR_NN_SDOT_NEON 1
+#include <arm_neon.h>
 #endif
 
 #if defined(PAMOR_NN_PANELS_VECTOR)
@@ -162,6 +169,117 @@ inline void panels_of(const LinearWeights& lw, const float* x, float* y, ThreadP
   simd::run_output_rows<In * Out * 4 / Fmt::kGroup, Out, kPanelOutputs>(rows, pool);  // 4, 2 or 1 byte a weight
 }
 
+#if defined(PAMOR_NN_SDOT_NEON)
+// int8 with the dot-product instructions of ARMv8.2 (`sdot`, __ARM_FEATURE_DOTPROD: the Jetson
+// Orin's Cortex-A78AE has them). As the AVX-512 VNNI kernel does, the inputs are quantised per row,
+// symmetric, once per call, by the same rule:
+//
+//   s[r] = max_i |x[r][i]| / 127,  q[r][i] = round_to_nearest_even(x[r][i] * (127 / max_i |x[r][i]|))
+//   y[r][o] = float(sum_i w[o][i] q[r][i]) * (s[r] * row_scale[o]) + bias[o]
+//
+// (a row of zeros gives s = 0, a row holding an inf or NaN gives NaN). sdot multiplies signed by
+// signed bytes, so the panels keep the weights as stored. A lane of a weight vector holds one
+// output's 4 consecutive weights (panel_layout.hpp, G = 4), and the 4 quantised inputs of the group
+// are broadcast to every lane: one sdot adds 16 products, 4 times the fp32 kernel's work per
+// instruction. The integer sums are exact, so the only roundings are the quantisation and the
+// last line, and the results are those of the AVX-512 VNNI kernels.
+namespace sdot {
+
+/// Rows of a block: 20 accumulators + 2 weight vectors + 1 broadcast input of the 32 registers.
+inline constexpr std::size_t kRowBlock = 10;
+/// Upper bound of the stack buffer for the quantised inputs; more rows are done in groups.
+inline constexpr std::size_t kPrepBytes = 64 * 1024;
+template <std::size_t In> inline constexpr std::size_t kGroupRows = In <= kPrepBytes ? kPrepBytes / In : 1;
+
+/// Quantises one row of In inputs (In % 4 == 0) into q; returns its scale.
+template <std::size_t In> inline float quantise_row(const float* x, std::int8_t* q) noexcept {
+  static_assert(In % 4 == 0, "int8 panels take whole groups of 4 inputs");
+  float m = 0.0f;
+  bool bad = false;
+  for (std::size_t i = 0; i < In; ++i) {
+    const float a = x[i] < 0.0f ? -x[i] : x[i];
+    bad = bad || !(a <= 3.4028235e38f);  // inf or NaN
+    m = a > m ? a : m;
+  }
+  if (bad || m == 0.0f) {
+    for (std::size_t i = 0; i < In; ++i) q[i] = 0;
+    return bad ? __builtin_nanf("") : 0.0f;
+  }
+  const float inv = 127.0f / m;
+  for (std::size_t i = 0; i < In; i += 4) {
+    // FCVTNS: round to nearest, ties to even, whatever FPCR says; |x * inv| <= 127 fits.
+    const int32x4_t n = vcvtnq_s32_f32(vmulq_n_f32(vld1q_f32(x + i), inv));
+    const int16x4_t h = vqmovn_s32(n);
+    const int8x8_t b = vqmovn_s16(vcombine_s16(h, h));
+    const std::int32_t quad = vget_lane_s32(vreinterpret_s32_s8(b), 0);
+    std::memcpy(q + i, &quad, sizeof quad);
+  }
+  return m / 127.0f;
+}
+
+/// acc[h][r] = the 2 x 4 outputs of one panel against R quantised rows (In bytes apart).
+template <std::size_t R, std::size_t In>
+PAMOR_NN_NOINLINE void panel_dots(const unsigned char* panel, const std::int8_t* q, int32x4_t (&acc)[2][R]) noexcept {
+  int32x4_t a0[R], a1[R];
+  PAMOR_NN_UNROLL
+  for (std::size_t r = 0; r < R; ++r) a0[r] = a1[r] = vdupq_n_s32(0);
+  for (std::size_t g = 0; g < In / 4; ++g) {
+    const unsigned char* w = panel + g * kGroupBytes;
+    if (g % 2 == 0) prefetch(w + kPrefetchBytes);  // two 32-byte groups per cache line
+    const int8x16_t w0 = vld1q_s8(reinterpret_cast<const std::int8_t*>(w));
+    const int8x16_t w1 = vld1q_s8(reinterpret_cast<const std::int8_t*>(w) + 16);
+    PAMOR_NN_UNROLL
+    for (std::size_t r = 0; r < R; ++r) {
+      std::int32_t quad;
+      std::memcpy(&quad, q + r * In + 4 * g, sizeof quad);
+      const int8x16_t xb = vreinterpretq_s8_s32(vdupq_n_s32(quad));
+      a0[r] = vdotq_s32(a0[r], w0, xb);
+      a1[r] = vdotq_s32(a1[r], w1, xb);
+    }
+  }
+  PAMOR_NN_UNROLL
+  for (std::size_t r = 0; r < R; ++r) {
+    acc[0][r] = a0[r];
+    acc[1][r] = a1[r];
+  }
+}
+
+/// y (Rows x Out) for int8 weights in panels of 8, the inputs quantised per row (above).
+template <std::size_t Rows, std::size_t In, std::size_t Out>
+inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
+  constexpr std::size_t kPanelBytes = In / 4 * kGroupBytes;
+  constexpr std::size_t GR = kGroupRows<In> < Rows ? kGroupRows<In> : Rows;
+  const auto* w = static_cast<const unsigned char*>(lw.weight);
+  auto group = [&](auto group_rows, std::size_t g0) {
+    constexpr std::size_t N = decltype(group_rows)::value;
+    alignas(64) std::int8_t q[N * In];
+    float scale[N];
+    for (std::size_t r = 0; r < N; ++r) scale[r] = quantise_row<In>(x + (g0 + r) * In, q + r * In);
+    float* yg = y + g0 * Out;
+    auto rows = [&](std::size_t begin, std::size_t end) noexcept {
+      for (std::size_t p = begin / kPanelOutputs; p < end / kPanelOutputs; ++p)
+        simd::for_row_blocks_of<N, kRowBlock>([&](auto block_rows, std::size_t r0) {
+          constexpr std::size_t R = decltype(block_rows)::value;
+          int32x4_t acc[2][R];
+          panel_dots<R, In>(w + p * kPanelBytes, q + r0 * In, acc);
+          for (std::size_t h = 0; h < 2; ++h) {
+            const std::size_t o = p * kPanelOutputs + h * kLanes;
+            const float32x4_t b = lw.bias ? vld1q_f32(lw.bias + o) : vdupq_n_f32(0.0f);
+            const float32x4_t rs = vld1q_f32(lw.row_scale + o);
+            for (std::size_t r = 0; r < R; ++r)
+              vst1q_f32(yg + (r0 + r) * Out + o, vfmaq_f32(b, vcvtq_f32_s32(acc[h][r]), vmulq_n_f32(rs, scale[r0 + r])));
+          }
+        });
+    };
+    simd::run_output_rows<In * Out, Out, kPanelOutputs>(rows, pool);
+  };
+  for (std::size_t g = 0; g < Rows / GR; ++g) group(std::integral_constant<std::size_t, GR>{}, g * GR);
+  if constexpr (Rows % GR > 0) group(std::integral_constant<std::size_t, Rows % GR>{}, Rows / GR * GR);
+}
+
+}  // namespace sdot
+#endif  // PAMOR_NN_SDOT_NEON
+
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_panels(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
   static_assert(Out % kPanelOutputs == 0, "panels need whole panels of outputs");
@@ -171,7 +289,11 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
       if constexpr (In % 2 == 0) return panels_of<PanelBf16, Rows, In, Out>(lw, x, y, pool);
       break;
     case WeightFormat::i8:
+#if defined(PAMOR_NN_SDOT_NEON)
+      if constexpr (In % 4 == 0) return sdot::linear_i8<Rows, In, Out>(lw, x, y, pool);
+#else
       if constexpr (In % 4 == 0) return panels_of<PanelI8, Rows, In, Out>(lw, x, y, pool);
+#endif
       break;
   }
 }
