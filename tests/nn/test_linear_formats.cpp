@@ -263,16 +263,24 @@ TEST(LinearFormats, RowCountsOneToElevenWithTails) {
 
 // The int8 kernel's input quantisation at its edges: a row of zeros gives the bias, a row with an
 // inf or NaN gives NaN (not a silently wrong number), the other rows are unaffected.
+/// 4 rows of `in` random inputs with the quantisation's edge cases: row 0 zeros, row 1 an inf in
+/// its last input (the tail, or the last group), row 2 a NaN, row 3 plain.
+std::vector<float> edge_inputs(std::size_t in, std::uint32_t seed) {
+  std::vector<float> x(4 * in);
+  std::mt19937 gen(seed);
+  std::normal_distribution<float> normal(0.0f, 1.0f);
+  for (float& v : x) v = normal(gen);
+  std::fill(x.begin(), x.begin() + std::ptrdiff_t(in), 0.0f);
+  x[1 * in + in - 1] = std::numeric_limits<float>::infinity();
+  x[2 * in + 5] = std::numeric_limits<float>::quiet_NaN();
+  return x;
+}
+
 TEST(LinearFormats, Int8InputQuantisationEdges) {
   constexpr std::size_t kIn = 70, kOut = 9, kRows = 4;
   const RandomLinear lin(kIn, kOut, 30);
-  std::vector<float> x(kRows * kIn), y(kRows * kOut);
-  std::mt19937 gen(31);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  for (float& v : x) v = normal(gen);
-  std::fill(x.begin(), x.begin() + kIn, 0.0f);                  // row 0: zeros
-  x[1 * kIn + 69] = std::numeric_limits<float>::infinity();     // row 1: an inf in the tail
-  x[2 * kIn + 5] = std::numeric_limits<float>::quiet_NaN();     // row 2: a NaN
+  const std::vector<float> x = edge_inputs(kIn, 31);
+  std::vector<float> y(kRows * kOut);
   for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
     const auto w = lin.view(format);
     nn::Linear<kIn, kOut>(w).forward<kRows>(x.data(), y.data());
@@ -418,13 +426,8 @@ TEST(LinearPanels, MatchTheReferenceAtTheModelsShapes) {
 TEST(LinearPanels, InputEdgesInPanels) {
   constexpr std::size_t kIn = 64, kOut = 32, kRows = 4;
   const RandomLinear lin(kIn, kOut, 60);
-  std::vector<float> x(kRows * kIn), y(kRows * kOut);
-  std::mt19937 gen(61);
-  std::normal_distribution<float> normal(0.0f, 1.0f);
-  for (float& v : x) v = normal(gen);
-  std::fill(x.begin(), x.begin() + kIn, 0.0f);               // row 0: zeros
-  x[1 * kIn + 63] = std::numeric_limits<float>::infinity();  // row 1: an inf in the last group
-  x[2 * kIn + 5] = std::numeric_limits<float>::quiet_NaN();  // row 2: a NaN
+  const std::vector<float> x = edge_inputs(kIn, 61);
+  std::vector<float> y(kRows * kOut);
   std::size_t tested = 0;
   for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) {
     if (!nn::panels_available(format, kIn, kOut)) continue;
