@@ -5,7 +5,7 @@ The limits are read from the vendored URDF, not from the C++ code, so that the c
 independent of what it checks. Standard library only.
 
 usage: check_g1_log.py LOG.csv --urdf URDF --mode arm_sdk|lowcmd --rate HZ [--initial Q]
-                       [--fault-at T --fault stall|stale|bad_crc|signal]
+                       [--fault-at T --fault stall|stale|bad_crc|signal [--hold-may-start-early]]
 Prints one line per check and exits 1 on the first failure.
 """
 import argparse
@@ -54,6 +54,8 @@ def main():
     ap.add_argument("--initial", type=float, default=0.0)
     ap.add_argument("--fault-at", type=float)
     ap.add_argument("--fault", choices=["stall", "stale", "bad_crc", "signal"])
+    ap.add_argument("--hold-may-start-early", action="store_true",
+                    help="the frame watchdog also fired before damping (a starving generator): check only the upper bound")
     a = ap.parse_args()
 
     lim = urdf_limits(a.urdf)
@@ -169,6 +171,9 @@ def main():
         window = {"stall": (0.2 + 0.5 - 0.02, 0.8 + 0.2 + 0.5 + 0.1), "stale": (0.1 + 0.5 - 0.02, 0.1 + 0.5 + 0.12),
                   "bad_crc": (0.1 + 0.5 - 0.02, 0.1 + 0.5 + 0.12), "signal": (0.5 - 0.06, 0.5 + 0.15)}[a.fault]
         delay = t[damp] - a.fault_at
+        if a.hold_may_start_early:
+            window = (0.0, window[1])
+            ok("the generator starved before damping (frame timeouts): the hold may have begun early; upper bound only")
         if not window[0] <= delay <= window[1]:
             fail("%s at t=%.3f: damping began %.3f s later, expected %.2f..%.2f" % (a.fault, a.fault_at, delay, *window))
         ok("%s at t=%.3f s: damping began %.3f s later (expected %.2f..%.2f)" % (a.fault, a.fault_at, delay, *window))

@@ -105,7 +105,12 @@ lowcmd_stale | lowcmd_bad_crc)
   kill -TERM $peer; wait $peer
   if [ $fault = stale ]; then grep -q "state_timeout" g1.out || fail "no state timeout logged"
   else grep -q "bad_state" g1.out || fail "no bad state logged"; fi
-  check --mode lowcmd --rate 500 --initial 0.15 --fault $fault --fault-at 6
+  # A generator slower than real time (the sanitizer build on a loaded machine) can starve the
+  # stream, and the frame watchdog then holds the robot before the state watchdog would: damping
+  # comes earlier than the state fault alone brings it. Then only the upper bound applies.
+  early=""
+  if sed '/-> damping/q' g1.out | grep -q "frame_timeout"; then early=--hold-may-start-early; fi
+  check --mode lowcmd --rate 500 --initial 0.15 --fault $fault --fault-at 6 $early
   ;;
 arm_sdk_stall)
   "$PEER" --domain $DOMAIN --iface lo --duration 16 --log peer.csv --initial $INIT > peer.out 2>&1 &
