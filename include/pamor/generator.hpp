@@ -23,9 +23,9 @@
 // - Live commands are clamped to their range; non-finite ones are refused (the previous value is
 //   kept); either is counted in the next Primitive. Joint angles are clamped to the URDF limits.
 // Per frame: decode, blend into the previous motion (motion/boundary_blend.hpp), clamp to the
-// joint limits, lift onto the floor (kinematics/ground_contact.hpp), pin the planted feet
-// (kinematics/stance_foot.hpp); the model's features and the history fed back to it are never
-// altered by the last four.
+// joint limits, low-pass filter (motion/pose_smoother.hpp), lift onto the floor
+// (kinematics/ground_contact.hpp), pin the planted feet (kinematics/stance_foot.hpp); the model's
+// features and the history fed back to it are never altered by the last five.
 #pragma once
 
 #include <array>
@@ -42,6 +42,7 @@
 #include "pamor/kinematics/ground_contact.hpp"
 #include "pamor/kinematics/stance_foot.hpp"
 #include "pamor/motion/boundary_blend.hpp"
+#include "pamor/motion/pose_smoother.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/model/mvae.hpp"
 #include "pamor/model/prompt_vocabulary.hpp"
@@ -106,6 +107,11 @@ template <class Preset> class Generator {
   using Motion = typename Preset::Motion;
   using Text = typename Preset::Text;
 
+  /// The smoothing filter's default cutoff (Options::smoothing_hz), Hz.
+  static constexpr double kDefaultSmoothingHz = 0.5;
+  /// Options::smoothing_speed_gain's default, Hz per rad/s.
+  static constexpr double kDefaultSmoothingSpeedGain = 4.0;
+
   struct Options {
     bool verify_digests = true;     ///< re-hash every file against the manifest
     std::string tokenizer_merges;   ///< default: <model>/clip_bpe_merges.txt
@@ -119,6 +125,12 @@ template <class Preset> class Generator {
     /// Frames at the start of each primitive blended into the previous motion's velocity (0: off;
     /// more than 8 is taken as 8).
     std::size_t boundary_blend_frames = 8;
+    /// The -3 dB cutoff of the low-pass filter on the emitted poses, Hz (0: off; at 10, Nyquist,
+    /// and above the poses pass through). It removes the decoder's jitter.
+    double smoothing_hz = kDefaultSmoothingHz;
+    /// How much a joint's speed raises its cutoff, Hz per rad/s (0: one fixed cutoff), so that fast
+    /// deliberate movement keeps more of its amplitude (motion/pose_smoother.hpp).
+    double smoothing_speed_gain = kDefaultSmoothingSpeedGain;
     /// Move each emitted pose in the floor plane (shift and turn) so that a foot planted on the floor
     /// does not slide (kinematics/stance_foot.hpp), after the ground correction.
     bool foot_pinning = true;
@@ -223,6 +235,13 @@ template <class Preset> class Generator {
     foot_pinning_ = on;
   }
 
+  /// The smoothing filter's cutoff in Hz (0 or non-finite: off) and its speed gain in Hz per rad/s
+  /// (Options), from the next frame. A new cutoff
+  /// keeps the filter's state, so it causes no jump; switching it off while moving steps from the
+  /// filtered onto the unfiltered motion (by the filter's lag, typically a few hundredths of a
+  /// radian), so switch it at a reset where that matters.
+  void set_smoothing(double hz, double speed_gain) noexcept { smoother_.configure(hz, double(kFeatureFps), speed_gain); }
+
   /// Frames blended at the start of each primitive (0: off), clamped to [0, 8].
   void set_boundary_blend_frames(std::size_t n) noexcept { blend_frames_ = std::min<std::size_t>(n, model::kFutureFrames); }
 
@@ -245,6 +264,7 @@ template <class Preset> class Generator {
     // Standing still: the first primitive blends out of rest at the start pose.
     emitted_[0] = emitted_[1] = pose;
     have_emitted_ = true;
+    smoother_.reset(pose);
     pinning_.reset();
     hold_ = pose;
     have_start_ = true;
@@ -263,6 +283,7 @@ template <class Preset> class Generator {
     heading_ = heading;
     next_index_ = 0;
     have_emitted_ = false;  // no emitted poses to blend from: the first primitive is as decoded
+    smoother_.reset();      // the filter starts at the first frame emitted
     pinning_.reset();
     // The pose of the second frame: its deltas are already in `heading`.
     FeatureFrame<float> still = h2;
@@ -290,6 +311,8 @@ template <class Preset> class Generator {
   bool ground_correction() const noexcept { return ground_correction_; }
   bool foot_pinning() const noexcept { return foot_pinning_; }
   std::size_t boundary_blend_frames() const noexcept { return blend_frames_; }
+  double smoothing_hz() const noexcept { return smoother_.cutoff_hz(); }
+  double smoothing_speed_gain() const noexcept { return smoother_.speed_gain(); }
   float valence() const noexcept { return valence_; }
   float arousal() const noexcept { return arousal_; }
   // Any thread (fixed at construction):
@@ -353,8 +376,10 @@ template <class Preset> class Generator {
           q = std::isnan(q) ? 0.0f : std::min(std::max(q, lo), hi);
         }
       }
-      // The blend's reference is the motion before the lift, so the two stay independent.
+      // The blend's reference is the motion before the filter and the lift, so they stay
+      // independent. The filter's output is a weighted mean of clamped inputs: still in limits.
       if (r + 2 >= model::kFutureFrames) emitted_[r + 2 - model::kFutureFrames] = out.frames[r];
+      smoother_.apply(out.frames[r]);
       if (ground_correction_) out.ground_lift = std::max(out.ground_lift, lift_onto_ground(out.frames[r], fk_));
       if (foot_pinning_) out.foot_pinning = std::max(out.foot_pinning, pinning_.apply(out.frames[r], fk_));
     }
@@ -389,6 +414,7 @@ template <class Preset> class Generator {
     ground_correction_ = options.ground_correction;
     foot_pinning_ = options.foot_pinning;
     set_boundary_blend_frames(options.boundary_blend_frames);
+    set_smoothing(options.smoothing_hz, options.smoothing_speed_gain);
     strict_prompts_ = options.strict_prompts;
     composer_ = diffusion::Composer<Motion>(text_prior_.get(), valence_prior_.get(), arousal_prior_.get());
     guidance_ = folder_.default_guidance;
@@ -450,6 +476,7 @@ template <class Preset> class Generator {
   bool ground_correction_ = true;
   bool foot_pinning_ = true;
   StanceFootPinning<float> pinning_;
+  PoseSmoother<float> smoother_;
   std::size_t blend_frames_ = 8;
   std::array<RobotPose<float>, 2> emitted_{};  // the last two poses emitted (before the lift): the blend's reference
   bool have_emitted_ = false;

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -263,9 +264,11 @@ TEST(Generator, BoundaryBlendSmoothsOnlyTheStartOfEachPrimitive) {
   o.boundary_blend_frames = 0;
   o.ground_correction = false;
   o.foot_pinning = false;
+  o.smoothing_hz = 0.0;  // the filter would spread the blend over every frame: checked on its own below
   auto off = Generator<model::TinyPreset>::load(model_dir("tiny"), o);
   on->set_ground_correction(false);
   on->set_foot_pinning(false);
+  on->set_smoothing(0.0, 0.0);
   ASSERT_EQ(on->boundary_blend_frames(), 8u);  // the default: the whole primitive
   on->set_boundary_blend_frames(4);             // so that frames 4..7 can be checked untouched
   ASSERT_EQ(off->boundary_blend_frames(), 0u);
@@ -315,6 +318,65 @@ TEST(Generator, BoundaryBlendSmoothsOnlyTheStartOfEachPrimitive) {
   const double ja = boundary_jerk(a), jb = boundary_jerk(b);
   std::printf("boundary jerk (sum of |third differences| spanning a boundary): blend %.3f, none %.3f\n", ja, jb);
   EXPECT_LT(ja, 0.8 * jb);
+}
+
+// The smoothing filter is on by default, changes only the emitted poses (the features and hence the
+// model's history are the same with it off), emits exactly what the filter makes of the unfiltered
+// stream, and lowers the joint jerk.
+TEST(Generator, SmoothingFiltersOnlyTheEmittedPoses) {
+  // The shipped model: the filter's speed gain is tuned to trained motion (the tiny random model's
+  // joints move so fast that most of them pass straight through).
+  using G = Generator<model::SmallPreset>;
+  auto on = G::load(PAMOR_SHIPPED_MODEL);
+  G::Options o;
+  o.smoothing_hz = 0.0;
+  auto off = G::load(PAMOR_SHIPPED_MODEL, o);
+  EXPECT_EQ(on->smoothing_hz(), G::kDefaultSmoothingHz);
+  EXPECT_EQ(on->smoothing_speed_gain(), G::kDefaultSmoothingSpeedGain);
+  EXPECT_EQ(off->smoothing_hz(), 0.0);
+  const RobotPose<float> start{Vec3<float>(0.0f, 0.0f, 0.793f), Quat<float>::Identity(), {}};
+  for (auto* g : {on.get(), off.get()}) {
+    g->set_ground_correction(false);  // the lift and the pinning act on each frame after the filter
+    g->set_foot_pinning(false);
+    g->set_prompt("wave right hand");
+    g->set_arousal(0.8f);
+    g->set_seed(5);
+    g->reset(start);
+  }
+  PoseSmoother<float> reference;
+  reference.configure(G::kDefaultSmoothingHz, 20.0, G::kDefaultSmoothingSpeedGain);
+  reference.reset(start);
+  std::vector<RobotPose<float>> a, b;
+  for (int k = 0; k < 15; ++k) {
+    const Primitive& pa = on->next();
+    const Primitive& pb = off->next();
+    for (std::size_t r = 0; r < model::kFutureFrames; ++r) {
+      ASSERT_EQ(std::memcmp(pa.features[r].data(), pb.features[r].data(), sizeof(float) * model::kFeatures), 0) << k << " " << r;
+      RobotPose<float> want = pb.frames[r];
+      reference.apply(want);
+      ASSERT_EQ(pa.frames[r].q, want.q) << k << " " << r;
+      ASSERT_EQ(pa.frames[r].root_pos, want.root_pos) << k << " " << r;
+    }
+    a.insert(a.end(), pa.frames.begin(), pa.frames.end());
+    b.insert(b.end(), pb.frames.begin(), pb.frames.end());
+  }
+  auto jerk_median = [](const std::vector<RobotPose<float>>& m) {
+    std::vector<double> d;
+    for (std::size_t i = 0; i + 3 < m.size(); ++i)
+      for (std::size_t j = 0; j < g1::kNumJoints; ++j)
+        d.push_back(std::abs(double(m[i + 3].q[j]) - 3.0 * m[i + 2].q[j] + 3.0 * m[i + 1].q[j] - double(m[i].q[j])));
+    std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+    return d[d.size() / 2] * 8000.0;  // rad/s^3 at 20 Hz
+  };
+  const double ja = jerk_median(a), jb = jerk_median(b);
+  std::printf("joint jerk median: smoothed %.2f, unsmoothed %.2f rad/s^3\n", ja, jb);
+  EXPECT_LT(ja, 0.65 * jb);  // 0.48 here; 2.6-3.5 x lower on the 60 s rollouts of docs/results.md
+  // Switched off while moving: from the next frame on, the stream is the unfiltered one again.
+  on->set_smoothing(0.0, 0.0);
+  off->set_smoothing(0.0, 0.0);
+  const Primitive& pa = on->next();
+  const Primitive& pb = off->next();
+  EXPECT_EQ(pa.frames[3].q, pb.frames[3].q);
 }
 
 // Two threads split the big Linears' output rows; every number must come out exactly as on one.

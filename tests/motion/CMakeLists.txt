@@ -1,1 +1,1 @@
-pamor_add_test(test_motion test_motion_csv.cpp test_resample.cpp test_features.cpp test_boundary_blend.cpp)
+pamor_add_test(test_motion test_motion_csv.cpp test_resample.cpp test_features.cpp test_boundary_blend.cpp test_pose_smoother.cpp)

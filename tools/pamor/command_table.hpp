@@ -28,6 +28,10 @@ inline constexpr double kFps = 20.0;                 ///< kFeatureFps: no resamp
 inline constexpr std::size_t kThreads = 1;
 inline constexpr std::size_t kBoundaryBlend = 8;     ///< model::kFutureFrames: the whole primitive
 inline constexpr std::size_t kMaxBoundaryBlend = 8;  ///< model::kFutureFrames
+inline constexpr double kSmoothingHz = 0.5;          ///< Generator::kDefaultSmoothingHz
+inline constexpr double kSmoothingSpeedGain = 4.0;   ///< Generator::kDefaultSmoothingSpeedGain
+inline constexpr double kMaxSmoothingSpeedGain = 20.0;
+inline constexpr double kMaxSmoothingHz = 10.0;      ///< Nyquist at 20 Hz: at it the filter passes poses through
 inline constexpr std::size_t kMaxGuidanceSteps = 10; ///< model::kSampleSteps
 inline constexpr double kMaxGuidance = 20.0;
 }  // namespace generate_defaults
@@ -153,9 +157,9 @@ inline std::vector<CommandSpec> make_table() {
       {"generate",
        "pamor generate --model DIR --prompt TEXT [--valence V] [--arousal A] [--seconds S] [--seed N] --out M.csv [--fps F] "
        "[--script E.json] [--guidance T,V,A] [--guidance-steps K] [--guidance-rescale PHI] [--threads N] [--tokenizer FILE] "
-       "[--no-ground-correction] [--no-foot-pinning] [--boundary-blend N] [--strict-prompt] | "
+       "[--no-ground-correction] [--no-foot-pinning] [--boundary-blend N] [--smooth HZ] [--smooth-speed-gain G] [--strict-prompt] | "
        "pamor generate --model DIR --batch JOBS.jsonl --results OUT.jsonl [--fps F] [--threads N] [--tokenizer FILE] "
-       "[--no-ground-correction] [--no-foot-pinning] [--boundary-blend N] [--strict-prompt]",
+       "[--no-ground-correction] [--no-foot-pinning] [--boundary-blend N] [--smooth HZ] [--smooth-speed-gain G] [--strict-prompt]",
        "roll a model out: whole-body G1 motion for an action and an affect, with edits while it moves",
        {{"--model", "DIR", "a model folder (weights/pamor-small); every file is checked against its manifest"},
         {"--prompt", "TEXT", "the action in words, e.g. \"wave right hand\""},
@@ -186,6 +190,12 @@ inline std::vector<CommandSpec> make_table() {
                                   "before it (position and velocity, a Hermite fade), so that boundaries carry no jerk spike\n(0.." +
                                       std::to_string(gd::kMaxBoundaryBlend) + ", default " + std::to_string(gd::kBoundaryBlend) +
                                       ": the whole primitive; 0: off)"},
+        {"--smooth", "HZ", "low-pass filter the emitted poses with this -3 dB cutoff, removing the decoder's\n"
+                           "jitter (critically damped, no overshoot; 0.." + num(gd::kMaxSmoothingHz) + ", default " +
+                               num(gd::kSmoothingHz) + "; 0: off)"},
+        {"--smooth-speed-gain", "G", "raise each joint's cutoff by G Hz per rad/s of its speed (low-passed), so fast\n"
+                                     "deliberate movement is attenuated less than jitter at rest (0.." + num(gd::kMaxSmoothingSpeedGain) +
+                                         ", default " + num(gd::kSmoothingSpeedGain) + "; 0: one fixed cutoff)"},
         {"--strict-prompt", "", "refuse (exit 1) a prompt with words outside the model's vocabulary; by default\n"
                                 "they are named on stderr, with the actions the model knows, and it generates anyway"},
         {"--batch", "JOBS.jsonl", "many rollouts on one loaded model: one JSON object per line, {\"prompt\": TEXT,\n"

@@ -35,6 +35,8 @@ inline constexpr double kPrimitiveSeconds = double(model::kFutureFrames) / kFeat
 // The defaults and limits `pamor generate --help` states (command_table.hpp) are the model's.
 static_assert(generate_defaults::kFps == kFeatureFps);
 static_assert(generate_defaults::kBoundaryBlend == model::kFutureFrames && generate_defaults::kMaxBoundaryBlend == model::kFutureFrames);
+static_assert(generate_defaults::kSmoothingHz == Generator<model::SmallPreset>::kDefaultSmoothingHz &&
+              generate_defaults::kSmoothingSpeedGain == Generator<model::SmallPreset>::kDefaultSmoothingSpeedGain);
 static_assert(generate_defaults::kMaxGuidanceSteps == model::kSampleSteps);
 
 /// One change of the conditions, applied at the first primitive that starts at or after `t`.
@@ -261,6 +263,8 @@ template <class Preset> typename Generator<Preset>::Options generator_options(co
   opt.ground_correction = !args.flag("--no-ground-correction");
   opt.foot_pinning = !args.flag("--no-foot-pinning");
   opt.boundary_blend_frames = args.get_size("--boundary-blend", gd::kBoundaryBlend, 0, gd::kMaxBoundaryBlend);
+  opt.smoothing_hz = args.get_double("--smooth", gd::kSmoothingHz, Range::closed(0.0, gd::kMaxSmoothingHz));
+  opt.smoothing_speed_gain = args.get_double("--smooth-speed-gain", gd::kSmoothingSpeedGain, Range::closed(0.0, gd::kMaxSmoothingSpeedGain));
   opt.strict_prompts = args.flag("--strict-prompt");
   return opt;
 }
