@@ -236,10 +236,9 @@ template <class Preset> class Generator {
   }
 
   /// The smoothing filter's cutoff in Hz (0 or non-finite: off) and its speed gain in Hz per rad/s
-  /// (Options), from the next frame. A new cutoff
-  /// keeps the filter's state, so it causes no jump; switching it off while moving steps from the
-  /// filtered onto the unfiltered motion (by the filter's lag, typically a few hundredths of a
-  /// radian), so switch it at a reset where that matters.
+  /// (Options), from the next frame. A new cutoff keeps the filter's state, so it causes no jump;
+  /// switching it off while moving steps from the filtered onto the unfiltered motion (by the
+  /// filter's lag, typically a few hundredths of a radian), so switch it at a reset where that matters.
   void set_smoothing(double hz, double speed_gain) noexcept { smoother_.configure(hz, double(kFeatureFps), speed_gain); }
 
   /// Frames blended at the start of each primitive (0: off), clamped to [0, 8].

@@ -22,6 +22,7 @@
 #include <cmath>
 #include <cstddef>
 
+#include "pamor/math/rotation.hpp"
 #include "pamor/robot/robot_pose.hpp"
 
 namespace pamor {
@@ -33,7 +34,7 @@ inline double smoothing_weight(double cutoff_hz, double fps) noexcept {
   // One section: |H1|^2 = a^2 / (a^2 + 2 (1 - a)(1 - cos w)). Two meet -3 dB where |H1|^2 = r =
   // 1 / sqrt(2), i.e. (1 - r) a^2 + 2 r c a - 2 r c = 0 with c = 1 - cos w: the positive root.
   const double r = 1.0 / std::sqrt(2.0);
-  const double c = 1.0 - std::cos(2.0 * 3.14159265358979323846 * cutoff_hz / fps);
+  const double c = 1.0 - std::cos(2.0 * kPi<double> * cutoff_hz / fps);
   return (-r * c + std::sqrt(r * r * c * c + 2.0 * r * (1.0 - r) * c)) / (1.0 - r);
 }
 
@@ -55,7 +56,7 @@ template <typename T> class PoseSmoother {
     cutoff_hz_ = cutoff_hz;
     speed_gain_ = std::isfinite(speed_gain) && speed_gain > 0.0 ? speed_gain : 0.0;
     weight_ = smoothing_weight(cutoff_hz_, fps);
-    speed_keep_ = std::exp(-2.0 * 3.14159265358979323846 * 1.0 / fps);
+    speed_keep_ = std::exp(-2.0 * kPi<double> * 1.0 / fps);
   }
   double cutoff_hz() const noexcept { return cutoff_hz_; }
   double speed_gain() const noexcept { return speed_gain_; }
