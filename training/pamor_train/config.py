@@ -19,6 +19,10 @@ TEXT_EMBED_DIM = 512
 CLIP_VOCAB = 49408
 
 PRIOR_CONDITIONS = ("text", "valence", "arousal")
+# The single-prior ablation (docs/evaluation.md): one prior conditioned on [text embedding, valence,
+# arousal] at once. Trained and scored by the Python reference only; the C++ runtime composes the three.
+JOINT_CONDITION = "joint"
+ALL_PRIOR_CONDITIONS = PRIOR_CONDITIONS + (JOINT_CONDITION,)
 
 C = TypeVar("C")
 
@@ -42,7 +46,7 @@ class PriorConfig:
     ff: int
     heads: int
     layers: int
-    condition: str = "text"  # text | valence | arousal
+    condition: str = "text"  # text | valence | arousal | joint (the single-prior ablation)
     latent: int = LATENT_DIM
     features: int = NUM_FEATURES
     history: int = HISTORY
@@ -51,11 +55,11 @@ class PriorConfig:
 
     @property
     def cond_dim(self) -> int:
-        return TEXT_EMBED_DIM if self.condition == "text" else 1
+        return {"text": TEXT_EMBED_DIM, JOINT_CONDITION: TEXT_EMBED_DIM + 2}.get(self.condition, 1)
 
     def __post_init__(self) -> None:
-        if self.condition not in PRIOR_CONDITIONS:
-            raise ValueError(f"prior condition must be one of {PRIOR_CONDITIONS}, got {self.condition!r}")
+        if self.condition not in ALL_PRIOR_CONDITIONS:
+            raise ValueError(f"prior condition must be one of {ALL_PRIOR_CONDITIONS}, got {self.condition!r}")
 
 
 @dataclass

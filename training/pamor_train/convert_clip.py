@@ -27,7 +27,6 @@ the L2-normalised pooled output, which is *not* CLIP's joint text-image embeddin
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import os
 import re
@@ -408,14 +407,6 @@ def convert_state_dict(tensors: Mapping[str, Optional[np.ndarray]], heads: Optio
 
 # --------------------------------------------------------------------------- writing / loading
 
-def _sha256(path: str) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
 def write_text_encoder(path: str, tensors: Mapping[str, np.ndarray], cfg: C.TextEncoderConfig,
                        source: str = "") -> None:
     from .export import _metadata
@@ -459,7 +450,7 @@ def convert(in_path: str, out_path: str, heads: Optional[int] = None, identity_p
             if os.path.isfile(os.path.join(in_path, name)):
                 src_file = os.path.join(in_path, name)
                 break
-    source = (f"clip-{naming} {kind} sha256 {_sha256(src_file)}"
+    source = (f"clip-{naming} {kind} sha256 {safetensors_io.sha256_file(src_file)}"
               + (" identity-projection" if identity_projection else ""))
     write_text_encoder(out_path, out, cfg, source=source)
     return cfg

@@ -20,6 +20,15 @@ docs/results.md. Not a test: it measures and reports, whatever the numbers are.
 
 --guidance T,V,A is passed to every rollout (default: the model's own weights).
 
+With --metrics it runs the text-to-motion evaluation of docs/evaluation.md instead (eval_metrics.py:
+the standard metrics on the G1 evaluator's embeddings, real held-out motion beside the model's, and
+with --single DIR the single-prior ablation), writing OUT/metrics.json, OUT/metrics.md and
+OUT/metrics_accuracy.png and OUT/metrics_affect_cost.png (--guidance T,V,A replaces the model's weights):
+
+  /usr/bin/python3 -m pamor_train.evaluate --metrics --pamor build/tools/pamor --model weights/pamor-small \
+      --evaluator weights/evaluator-small --corpus corpus --out eval-metrics [--single RUN/model] \
+      [--per-class 32] [--replications 3] [--jobs 2]
+
 Writes OUT/results.json, OUT/results.md (the tables), OUT/affect_control.png (pooled) and
 OUT/affect_per_prompt.png (the commanded-to-measured plane of every prompt)."""
 import argparse
@@ -427,7 +436,14 @@ def main(argv=None) -> int:
                     help="the composer's weights for every rollout, each in [0, 20] (default: the model's)")
     ap.add_argument("--generate-args", default="", help="more options for every pamor generate, e.g. "
                     "'--no-ground-correction --boundary-blend 0' (the model's raw output)")
+    ap.add_argument("--metrics", action="store_true", help="the text-to-motion metrics (docs/evaluation.md) instead")
+    ap.add_argument("--evaluator", help="with --metrics: the evaluator folder (weights/evaluator-small)")
+    ap.add_argument("--single", help="with --metrics: a single-prior ablation model folder (PyTorch rows)")
+    ap.add_argument("--per-class", type=int, default=32, help="with --metrics: windows per class and set")
+    ap.add_argument("--replications", type=int, default=3, help="with --metrics: independent draws")
     a = ap.parse_args(argv)
+    if a.metrics:
+        return metrics_main(a, ap)
     import shlex
     GENERATE_ARGS[:] = shlex.split(a.generate_args)
     os.makedirs(a.out, exist_ok=True)
@@ -448,6 +464,32 @@ def main(argv=None) -> int:
     plot_per_prompt(res["affect"], os.path.join(a.out, "affect_per_prompt.png"))
     md = markdown(res)
     with open(os.path.join(a.out, "results.md"), "w", encoding="utf-8") as f:
+        f.write(md)
+    print(md)
+    return 0
+
+
+def metrics_main(a, ap) -> int:
+    from . import eval_metrics
+    if not a.evaluator:
+        ap.error("--metrics needs --evaluator DIR (weights/evaluator-small)")
+    if a.per_class < 10 or a.replications < 1:
+        ap.error("--per-class must be at least 10 (MultiModality pairs) and --replications at least 1")
+    if a.generate_args:
+        ap.error("--metrics scores pamor generate's own post-processing: --generate-args does not apply")
+    os.makedirs(a.out, exist_ok=True)
+    with tempfile.TemporaryDirectory() as tmp:
+        res = eval_metrics.run(a, run_jobs, tmp)
+    res["args"] = {k: v for k, v in vars(a).items() if k in ("pamor", "model", "evaluator", "single", "corpus",
+                                                             "per_class", "replications", "jobs", "guidance")}
+    tmp_json = os.path.join(a.out, "metrics.json.partial")
+    with open(tmp_json, "w", encoding="utf-8") as f:
+        json.dump(res, f, indent=1)
+    os.replace(tmp_json, os.path.join(a.out, "metrics.json"))
+    eval_metrics.plot(res, os.path.join(a.out, "metrics_accuracy.png"))
+    eval_metrics.plot_affect_cost(res, os.path.join(a.out, "metrics_affect_cost.png"))
+    md = eval_metrics.markdown(res)
+    with open(os.path.join(a.out, "metrics.md"), "w", encoding="utf-8") as f:
         f.write(md)
     print(md)
     return 0

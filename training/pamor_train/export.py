@@ -9,7 +9,6 @@ writes a randomly initialised model (every parameter random, statistics random t
 from __future__ import annotations
 
 import argparse
-import hashlib
 import json
 import os
 import shutil
@@ -36,6 +35,7 @@ FILES = {
     "prior_text": "prior_text.safetensors",
     "prior_valence": "prior_valence.safetensors",
     "prior_arousal": "prior_arousal.safetensors",
+    "prior_joint": "prior_joint.safetensors",
 }
 SCHEDULE_TENSOR = "diffusion.alphas_cumprod"
 # The C++ tokenizer's merges travel with every model folder (with CLIP's MIT licence), so a model
@@ -66,14 +66,6 @@ def _state(module: torch.nn.Module) -> Dict[str, np.ndarray]:
             for k, v in module.state_dict().items()}
 
 
-def _sha256(path: str) -> str:
-    h = hashlib.sha256()
-    with open(path, "rb") as f:
-        for chunk in iter(lambda: f.read(1 << 20), b""):
-            h.update(chunk)
-    return h.hexdigest()
-
-
 def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained", extra: Dict = None) -> Dict:
     """extra: more manifest keys (e.g. licence, attribution, training) — never the ones above."""
     cfg: C.ModelConfig = bundle["config"]
@@ -93,7 +85,7 @@ def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained", ext
     for name in TOKENIZER_FILES:
         shutil.copyfile(os.path.join(TEXT_ASSETS, name), os.path.join(out_dir, name))
     files = {"mvae": FILES["mvae"], "text_encoder": FILES["text_encoder"],
-             "priors": {c: FILES["prior_" + c] for c in C.PRIOR_CONDITIONS if c in bundle["priors"]}}
+             "priors": {c: FILES["prior_" + c] for c in C.ALL_PRIOR_CONDITIONS if c in bundle["priors"]}}
     all_files = [files["mvae"], files["text_encoder"], *files["priors"].values()]
     manifest = {
         "format": FORMAT,
@@ -122,7 +114,7 @@ def export_model(bundle: ModelBundle, out_dir: str, source: str = "trained", ext
                          "rescale": float(cfg.diffusion.rescale)},
         },
         "components": files,
-        "sha256": {name: _sha256(os.path.join(out_dir, name)) for name in all_files + [TOKENIZER_FILES[0]]},
+        "sha256": {name: safetensors_io.sha256_file(os.path.join(out_dir, name)) for name in all_files + [TOKENIZER_FILES[0]]},
     }
     for key, value in (extra or {}).items():
         if key in manifest:

@@ -196,3 +196,13 @@ def load(path: str, keep: Callable[[str], bool] | None = None,
             arr = np.frombuffer(buf, dtype=dtype, count=count).reshape(shape)
             out[name] = bf16_bits_to_f32(arr) if bf16_as_f32 and tag == "BF16" else arr
     return out, dict(meta)
+
+
+def sha256_file(path: str) -> str:
+    """Hex SHA-256 of a file's bytes (the digests model manifests record), read 1 MiB at a time."""
+    import hashlib
+    h = hashlib.sha256()
+    with open(path, "rb") as f:
+        for chunk in iter(lambda: f.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()

@@ -105,7 +105,10 @@ def main(argv=None) -> int:
     timings["text"] = time.time() - t
 
     priors = {}
-    for cond in C.PRIOR_CONDITIONS:
+    conditions = tuple(tc["prior"].get("conditions", C.PRIOR_CONDITIONS))
+    if not conditions or any(c not in C.ALL_PRIOR_CONDITIONS for c in conditions):
+        raise SystemExit(f"{a.config}: prior.conditions must list some of {list(C.ALL_PRIOR_CONDITIONS)}, got {list(conditions)}")
+    for cond in conditions:
         if a.keep_priors:
             priors[cond] = base["priors"][cond]
             continue
@@ -113,7 +116,10 @@ def main(argv=None) -> int:
         pc = dict(tc["prior"])
         if cond in pc.get("steps_by_condition", {}):
             pc["steps"] = max(1, int(round(pc["steps_by_condition"][cond] * a.steps_scale)))
-        if a.init_priors:
+        if a.init_priors and cond == C.JOINT_CONDITION:
+            # The single-prior ablation starts where the model's text prior is (docs/evaluation.md).
+            pc["init"] = prior_stage.joint_init_from_text(base["priors"]["text"].state_dict())
+        elif a.init_priors:
             pc["init"] = base["priors"][cond].state_dict()
         priors[cond] = prior_stage.train(cfg, cond, pc, mvae, windows, table, a.out, a.threads, held=held)
         timings[f"prior_{cond}"] = time.time() - t

@@ -26,12 +26,23 @@ from .losses import motion_terms
 
 
 def condition_batch(condition: str, windows, idx, text_table, gen):
-    """text: a random paraphrase's embedding of each window's class; valence / arousal: the label."""
-    if condition == "text":
+    """text: a random paraphrase's embedding of each window's class; valence / arousal: the label;
+    joint (the single-prior ablation): [text embedding, valence, arousal]."""
+    if condition in ("text", "joint"):
         cls = windows.action[idx]
         k = torch.randint(text_table.shape[1], (len(idx),), generator=gen)
-        return text_table[cls, k]
+        text = text_table[cls, k]
+        return text if condition == "text" else torch.cat([text, windows.va[idx]], dim=1)
     return windows.va[idx, 0 if condition == "valence" else 1][:, None]
+
+
+def joint_init_from_text(text_state: dict) -> dict:
+    """A joint prior's starting state from a text prior's: every tensor copied, cond_in given two
+    zero columns for valence and arousal, so the joint prior starts as exactly the text prior."""
+    out = dict(text_state)
+    w = text_state["cond_in.weight"]
+    out["cond_in.weight"] = torch.cat([w, torch.zeros(w.shape[0], 2, dtype=w.dtype)], dim=1)
+    return out
 
 
 class LatentCache:
@@ -105,7 +116,7 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
     held: held-out windows; with tcfg["early_stop"] = {"every", "patience", "min_delta"} training
     ends before tcfg["steps"] once the held-out loss is flat (`converged`)."""
     rank, world = common.dist_info()
-    dev = common.setup(tcfg["seed"] + {"text": 0, "valence": 1, "arousal": 2}[condition], threads)
+    dev = common.setup(tcfg["seed"] + {"text": 0, "valence": 1, "arousal": 2, "joint": 3}[condition], threads)
     pcfg = cfg.prior_config(condition)
     prior = LatentPrior(pcfg).to(dev)
     if tcfg.get("init") is not None:
