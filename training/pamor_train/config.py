@@ -52,6 +52,9 @@ class PriorConfig:
     history: int = HISTORY
     steps: int = 100  # training diffusion steps T: the step embedding sees 0..T-1
     dropout: float = 0.1
+    # "latent": denoises the MVAE's latent (the model). "motion": the motion-space ablation
+    # (docs/evaluation.md), denoising the 8 normalised future feature frames directly (latent = 8 x 69).
+    space: str = "latent"
 
     @property
     def cond_dim(self) -> int:
@@ -60,6 +63,8 @@ class PriorConfig:
     def __post_init__(self) -> None:
         if self.condition not in ALL_PRIOR_CONDITIONS:
             raise ValueError(f"prior condition must be one of {ALL_PRIOR_CONDITIONS}, got {self.condition!r}")
+        if self.space not in ("latent", "motion"):
+            raise ValueError(f"prior space must be 'latent' or 'motion', got {self.space!r}")
 
 
 @dataclass
@@ -157,6 +162,8 @@ def to_dict(cfg: Any) -> Dict[str, Any]:
     d = dataclasses.asdict(cfg)
     if isinstance(cfg, PriorConfig):
         d["cond_dim"] = cfg.cond_dim  # derived, written for readers that want it spelled out
+        if d["space"] == "latent":
+            del d["space"]  # the model's own space stays unwritten: its files are as before
     return d
 
 

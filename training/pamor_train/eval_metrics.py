@@ -24,7 +24,8 @@ figure is read against), "real (training split)", the model through `pamor gener
 default settings (or --guidance), the same with the valence and arousal priors off (guidance text
 weight only), and, with --single DIR, the ablation pair through the PyTorch reference rollout (no
 post-processing: no blend, smoothing or foot correction, on both rows alike): the model's three
-composed priors and the single-prior ablation (configs/small-single-prior.json).
+composed priors and the single-prior ablation (configs/small-single-prior.json); with
+--motion-space DIR, the motion-space ablation (configs/small-motion-space.json) beside them.
 """
 from __future__ import annotations
 
@@ -156,6 +157,8 @@ def torch_rollout(bundle, prompts: List[str], va: np.ndarray, seed: int, primiti
         priors = {"text": priors[C.JOINT_CONDITION]}
     sched = default_schedule(cfg.diffusion)
     K = len(sched.timesteps)
+    first = next(iter(priors.values())).cfg
+    motion_space, L = first.space == "motion", first.latent
     ids = torch.as_tensor(ClipTokenizer().tokenize(prompts, enc.cfg.context), dtype=torch.long)
     text = enc(ids).float()
     v = torch.as_tensor(va[:, 0:1], dtype=torch.float32)
@@ -167,14 +170,15 @@ def torch_rollout(bundle, prompts: List[str], va: np.ndarray, seed: int, primiti
     g = torch.Generator().manual_seed(seed)
     frames = []
     for _ in range(primitives):
-        z = torch.randn(b, cfg.mvae.latent, generator=g)
-        eps = torch.randn(K, b, cfg.mvae.latent, generator=g)
+        z = torch.randn(b, L, generator=g)
+        eps = torch.randn(K, b, L, generator=g)
         for k in range(K - 1, -1, -1):
             affect = k >= K - affect_steps
             z0 = compose(priors, conds, guidance, rescale, affect, int(sched.timesteps[k]), hist, z)
             mean = float(sched.coef_x0[k]) * z0 + float(sched.coef_xt[k]) * z
             z = mean + float(sched.sigma[k]) * eps[k] if k > 0 else mean
-        out = mvae.decode(mvae.from_diffusion(z), hist)
+        # Motion space (the ablation): the sample is the 8 normalised frames themselves.
+        out = z.reshape(b, cfg.mvae.future, -1) if motion_space else mvae.decode(mvae.from_diffusion(z), hist)
         frames.append(out)
         hist = out[:, -H:]
     feats = mvae.norm.denormalize(torch.cat(frames, 1)).double().numpy()
@@ -184,6 +188,78 @@ def torch_rollout(bundle, prompts: List[str], va: np.ndarray, seed: int, primiti
         start = np.concatenate([START, [0.0, 0.0, 0.0, 1.0], np.zeros(29)])
         motion.append(np.concatenate([start[None], np.concatenate([pos, quat, q], 1)]))
     return np.stack(motion)
+
+
+# --- the single-prior ablation's folder ------------------------------------------------------------
+
+ABLATION_FORMAT = "pamor-prior-ablation"
+
+
+def pack_single(run_model: str, out: str) -> None:
+    """A trained single-prior run's export (RUN/model) -> a small folder holding only its joint
+    prior, the guidance it runs with and the digests of the base model's MVAE and text encoder it
+    was trained with (weights/ablation-single-prior); `load_single` puts it back together."""
+    import shutil
+    from . import safetensors_io
+    with open(os.path.join(run_model, "manifest.json"), encoding="utf-8") as f:
+        m = json.load(f)
+    prior = m["components"]["priors"].get(C.JOINT_CONDITION)
+    if prior is None:
+        raise ValueError(f"{run_model}: no joint prior (train it with configs/small-single-prior.json)")
+    os.makedirs(out, exist_ok=True)
+    shutil.copyfile(os.path.join(run_model, prior), os.path.join(out, prior))
+    base = {k: m["sha256"][m["components"][k]] for k in ("mvae", "text_encoder")}
+    manifest = {"format": ABLATION_FORMAT, "format_version": 1, "prior": prior,
+                "sha256": {prior: safetensors_io.sha256_file(os.path.join(out, prior))},
+                "base_model": m["training"].get("from_model"), "base_sha256": base,
+                "guidance": m["diffusion"]["guidance"], "training": m["training"]}
+    with open(os.path.join(out, "manifest.json.partial"), "w", encoding="utf-8") as f:
+        json.dump(manifest, f, indent=1)
+        f.write("\n")
+    os.replace(os.path.join(out, "manifest.json.partial"), os.path.join(out, "manifest.json"))
+
+
+def load_single(folder: str, model_dir: str):
+    """The single-prior ablation as a model bundle: a full model folder (a run's export), or a
+    pack_single folder joined to the base model `model_dir`, refused unless that model's MVAE and
+    text encoder are the ones the prior was trained with."""
+    from . import safetensors_io
+    from .diffusion import cosine_alphas_cumprod
+    from .export import SCHEDULE_TENSOR, _fill, _load_component, load_model
+    from .prior import LatentPrior
+    path = os.path.join(folder, "manifest.json")
+    try:
+        with open(path, encoding="utf-8") as f:
+            m = json.load(f)
+    except (OSError, ValueError) as e:
+        raise ValueError(f"{path}: cannot read the manifest ({e})") from None
+    if m.get("format") != ABLATION_FORMAT:
+        bundle = load_model(folder)
+    else:
+        bundle = load_model(model_dir)
+        with open(os.path.join(model_dir, "manifest.json"), encoding="utf-8") as f:
+            bm = json.load(f)
+        for k, digest in m["base_sha256"].items():
+            if bm["sha256"].get(bm["components"][k]) != digest:
+                raise ValueError(f"{folder}: trained with another {k} than {model_dir}'s (SHA-256 differs)")
+        ppath = os.path.join(folder, m["prior"])
+        if safetensors_io.sha256_file(ppath) != m["sha256"][m["prior"]]:
+            raise ValueError(f"{ppath}: SHA-256 differs from {path} (changed or corrupted)")
+        tensors, meta = _load_component(ppath, "prior")
+        d = bundle["config"].diffusion
+        abar = tensors.pop(SCHEDULE_TENSOR, None)
+        if abar is None or not np.array_equal(abar, cosine_alphas_cumprod(d.steps, d.cosine_s, d.max_beta)):
+            raise ValueError(f"{ppath}: '{SCHEDULE_TENSOR}' is missing or differs from the model's schedule")
+        prior = LatentPrior(C.from_json(C.PriorConfig, meta["config"]))
+        _fill(prior, tensors, ppath)
+        bundle["priors"] = {C.JOINT_CONDITION: prior.eval()}
+        g = m["guidance"]
+        bundle["config"].diffusion.guidance = (g["text"], g["valence"], g["arousal"])
+        bundle["config"].diffusion.affect_steps = int(g["affect_steps"])
+        bundle["config"].diffusion.rescale = float(g["rescale"])
+    if C.JOINT_CONDITION not in bundle["priors"]:
+        raise ValueError(f"{folder}: has no joint prior (not a single-prior ablation)")
+    return bundle
 
 
 # --- the protocol ------------------------------------------------------------------------------
@@ -208,11 +284,17 @@ def run(a, run_jobs, tmp: str) -> dict:
         g = json.load(f)["diffusion"]["guidance"]
     guidance = tuple(a.guidance) if a.guidance else (g["text"], g["valence"], g["arousal"])
     bundles = {}
-    if a.single:  # the ablation pair, both through the PyTorch reference
+    if a.single or a.motion_space:  # the ablations, each beside the model, all through the PyTorch reference
         bundles["composed (PyTorch, raw)"] = load_model(a.model)
-        bundles["single prior (PyTorch, raw)"] = load_model(a.single)
         if a.guidance:
             bundles["composed (PyTorch, raw)"]["config"].diffusion.guidance = guidance
+    if a.single:
+        bundles["single prior (PyTorch, raw)"] = load_single(a.single, a.model)
+    if a.motion_space:
+        ms = load_model(a.motion_space)
+        if any(p.cfg.space != "motion" for p in ms["priors"].values()):
+            raise ValueError(f"{a.motion_space}: its priors are not motion-space priors")
+        bundles["motion space (PyTorch, raw)"] = ms
     for bnd in bundles.values():
         for m in [bnd["mvae"], bnd["text_encoder"], *bnd["priors"].values()]:
             m.eval()
@@ -276,6 +358,7 @@ def run(a, run_jobs, tmp: str) -> dict:
                          "evaluator": os.path.basename(os.path.normpath(a.evaluator)),
                          "model": os.path.basename(os.path.normpath(a.model)),
                          "single": os.path.basename(os.path.normpath(a.single)) if a.single else None,
+                         "motion_space": os.path.basename(os.path.normpath(a.motion_space)) if a.motion_space else None,
                          "minutes": round((time.time() - clock.t0) / 60, 1)},
             "guidance": list(guidance),
             "class_names": {int(c): held.names[c] for c in classes},
@@ -372,3 +455,21 @@ def plot_affect_cost(res: dict, path: str) -> None:
     fig.tight_layout()
     fig.savefig(path, dpi=110)
     plt.close(fig)
+
+
+def main(argv=None) -> int:
+    import argparse
+    ap = argparse.ArgumentParser(prog="python3 -m pamor_train.eval_metrics",
+                                 description="pack RUN/model: keep a single-prior run's joint prior as a small folder "
+                                             "(weights/ablation-single-prior) for evaluate --metrics --single")
+    ap.add_argument("cmd", choices=("pack",))
+    ap.add_argument("run_model")
+    ap.add_argument("--out", required=True)
+    a = ap.parse_args(argv)
+    pack_single(a.run_model, a.out)
+    print(f"{a.out}: packed")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -26,7 +26,8 @@ with --single DIR the single-prior ablation), writing OUT/metrics.json, OUT/metr
 OUT/metrics_accuracy.png and OUT/metrics_affect_cost.png (--guidance T,V,A replaces the model's weights):
 
   /usr/bin/python3 -m pamor_train.evaluate --metrics --pamor build/tools/pamor --model weights/pamor-small \
-      --evaluator weights/evaluator-small --corpus corpus --out eval-metrics [--single RUN/model] \
+      --evaluator weights/evaluator-small --corpus corpus --out eval-metrics \
+      [--single weights/ablation-single-prior] [--motion-space RUN/model] \
       [--per-class 32] [--replications 3] [--jobs 2]
 
 Writes OUT/results.json, OUT/results.md (the tables), OUT/affect_control.png (pooled) and
@@ -439,6 +440,7 @@ def main(argv=None) -> int:
     ap.add_argument("--metrics", action="store_true", help="the text-to-motion metrics (docs/evaluation.md) instead")
     ap.add_argument("--evaluator", help="with --metrics: the evaluator folder (weights/evaluator-small)")
     ap.add_argument("--single", help="with --metrics: a single-prior ablation model folder (PyTorch rows)")
+    ap.add_argument("--motion-space", help="with --metrics: a motion-space ablation model folder (PyTorch rows)")
     ap.add_argument("--per-class", type=int, default=32, help="with --metrics: windows per class and set")
     ap.add_argument("--replications", type=int, default=3, help="with --metrics: independent draws")
     a = ap.parse_args(argv)
@@ -481,7 +483,7 @@ def metrics_main(a, ap) -> int:
     with tempfile.TemporaryDirectory() as tmp:
         res = eval_metrics.run(a, run_jobs, tmp)
     res["args"] = {k: v for k, v in vars(a).items() if k in ("pamor", "model", "evaluator", "single", "corpus",
-                                                             "per_class", "replications", "jobs", "guidance")}
+                                                             "motion_space", "per_class", "replications", "jobs", "guidance")}
     tmp_json = os.path.join(a.out, "metrics.json.partial")
     with open(tmp_json, "w", encoding="utf-8") as f:
         json.dump(res, f, indent=1)

@@ -2,6 +2,7 @@
 rollout against the reference ones item by item, the single-prior ablation's start from the text
 prior, the standing start, the jerk and interval arithmetic by hand, and refused bad rollouts."""
 import math
+import os
 import unittest
 
 import numpy as np
@@ -110,6 +111,60 @@ class SinglePriorTest(unittest.TestCase):
         torch.testing.assert_close(c[:, 512:], W.va[idx])
         with self.assertRaises(ValueError):
             C.PriorConfig(d_model=8, ff=8, heads=2, layers=1, condition="mood")
+
+
+class AblationFolderTest(unittest.TestCase):
+    """pack_single / load_single on a tiny random model, and the shipped weights/ablation-single-prior."""
+
+    def setUp(self):
+        import tempfile
+        from pamor_train.export import export_model
+        self.tmp = tempfile.mkdtemp()
+        b = random_model("tiny", 21)
+        self.base = os.path.join(self.tmp, "base")
+        export_model(b, self.base, source="test")
+        joint = randomize_(LatentPrior(b["config"].prior_config(C.JOINT_CONDITION)), 8).eval()
+        self.joint = joint
+        b["config"].diffusion.guidance = (4.0, 0.0, 0.0)
+        run = os.path.join(self.tmp, "run")
+        export_model({**b, "priors": {C.JOINT_CONDITION: joint}}, run, source="test",
+                     extra={"training": {"from_model": "base"}})
+        self.packed = os.path.join(self.tmp, "packed")
+        EM.pack_single(run, self.packed)
+
+    def tearDown(self):
+        import shutil
+        shutil.rmtree(self.tmp)
+
+    def test_packed_prior_joins_its_base(self):
+        b = EM.load_single(self.packed, self.base)
+        self.assertEqual(list(b["priors"]), [C.JOINT_CONDITION])
+        self.assertEqual(tuple(b["config"].diffusion.guidance), (4.0, 0.0, 0.0))
+        for (k, x), y in zip(b["priors"]["joint"].state_dict().items(), self.joint.state_dict().values()):
+            torch.testing.assert_close(x, y, msg=k)
+
+    def test_another_base_or_changed_bytes_are_refused(self):
+        from pamor_train.export import export_model
+        other = os.path.join(self.tmp, "other")
+        export_model(random_model("tiny", 22), other, source="test")
+        with self.assertRaisesRegex(ValueError, "another mvae"):
+            EM.load_single(self.packed, other)
+        path = os.path.join(self.packed, "prior_joint.safetensors")
+        with open(path, "rb") as f:
+            data = bytearray(f.read())
+        data[-9] ^= 1
+        with open(path, "wb") as f:
+            f.write(bytes(data))
+        with self.assertRaisesRegex(ValueError, "SHA-256"):
+            EM.load_single(self.packed, self.base)
+        with self.assertRaisesRegex(ValueError, "no joint prior"):
+            EM.load_single(self.base, self.base)
+
+    def test_the_shipped_ablation_loads_with_the_shipped_model(self):
+        here = os.path.dirname(__file__)
+        b = EM.load_single(os.path.join(here, "..", "..", "weights", "ablation-single-prior"),
+                           os.path.join(here, "..", "..", "weights", "pamor-small"))
+        self.assertEqual(b["priors"]["joint"].cfg.cond_dim, 514)
 
 
 class ArithmeticTest(unittest.TestCase):

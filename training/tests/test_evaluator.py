@@ -111,17 +111,21 @@ class FolderTest(unittest.TestCase):
 
     def test_a_changed_byte_is_refused(self):
         path = os.path.join(self.dir, E.WEIGHTS)
-        data = bytearray(open(path, "rb").read())
+        with open(path, "rb") as f:
+            data = bytearray(f.read())
         data[-5] ^= 0x40
-        open(path, "wb").write(bytes(data))
+        with open(path, "wb") as f:
+            f.write(bytes(data))
         with self.assertRaisesRegex(ValueError, "SHA-256"):
             E.load(self.dir)
 
     def test_outputs_that_differ_from_the_self_check_are_refused(self):
         mpath = os.path.join(self.dir, "manifest.json")
-        m = json.load(open(mpath))
+        with open(mpath) as f:
+            m = json.load(f)
         m["selfcheck"]["text"][0][0] += 1e-3
-        json.dump(m, open(mpath, "w"))
+        with open(mpath, "w") as f:
+            json.dump(m, f)
         with self.assertRaisesRegex(ValueError, "self-check"):
             E.load(self.dir)
 
@@ -129,9 +133,11 @@ class FolderTest(unittest.TestCase):
         with self.assertRaisesRegex(ValueError, "manifest"):
             E.load(os.path.join(self.dir, "missing"))
         mpath = os.path.join(self.dir, "manifest.json")
-        m = json.load(open(mpath))
+        with open(mpath) as f:
+            m = json.load(f)
         m["format"] = "pamor-model"
-        json.dump(m, open(mpath, "w"))
+        with open(mpath, "w") as f:
+            json.dump(m, f)
         with self.assertRaisesRegex(ValueError, "format"):
             E.load(self.dir)
 
@@ -139,7 +145,8 @@ class FolderTest(unittest.TestCase):
 class ShippedEvaluatorTest(unittest.TestCase):
     def test_loads_and_verifies_itself(self):
         ev = E.load(SHIPPED)
-        m = json.load(open(os.path.join(SHIPPED, "manifest.json")))
+        with open(os.path.join(SHIPPED, "manifest.json")) as f:
+            m = json.load(f)
         self.assertEqual(ev.cfg.classes, 18)
         # Its recorded sanity on real held-out motion meets the bar the docs state.
         self.assertGreaterEqual(m["held_out_sanity"]["accuracy"], 0.8)

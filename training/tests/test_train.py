@@ -197,6 +197,29 @@ class PriorStageTest(SyntheticCorpusCase):
         self.assertEqual(cache.encoded, int(cache.have.sum()))     # each window encoded once
         self.assertLess(cache.encoded, 6 * 40)
 
+    def test_motion_space_trains_on_the_future_frames_themselves(self):
+        """The motion-space ablation: its diffusion variable is the 8 normalised future frames
+        (552 numbers), its prior config says so (and a latent prior's config stays as before), and
+        its stage runs and exports a prior of that size."""
+        from pamor_train.mvae import MotionVAE
+        from pamor_train.train.prior_stage import HeldOut, train
+        cfg = C.preset("tiny")
+        torch.manual_seed(0)
+        mvae = MotionVAE(cfg.mvae).eval()
+        w = data_mod.load_windows(self.corpus, "train")
+        table = torch.randn(w.num_actions, 2, 512)
+        probe = HeldOut("valence", w, mvae, table, "cpu", n=16, motion_space=True)
+        x = mvae.norm.normalize(w.batch(probe.idx))
+        torch.testing.assert_close(probe.z0, x[:, cfg.mvae.history:].reshape(len(probe.idx), -1))
+        tcfg = {"seed": 1, "steps": 3, "batch": 8, "lr": 1e-3, "warmup": 1, "decode_batch": 4, "space": "motion",
+                "weights": {"recon": 0.2, "fk": 2.0, "tdiff": 1.0}}
+        with tempfile.TemporaryDirectory() as out:
+            prior = train(cfg, "arousal", tcfg, mvae, w, table, out, threads=1, log_every=1)
+        self.assertEqual((prior.cfg.space, prior.cfg.latent), ("motion", 8 * 69))
+        self.assertEqual(tuple(prior.latent_out.weight.shape), (552, cfg.prior.d_model))
+        self.assertEqual(C.from_json(C.PriorConfig, C.to_json(prior.cfg)).space, "motion")
+        self.assertNotIn("space", C.to_dict(cfg.prior_config("text")))
+
     def test_converged_detects_a_flat_held_out_loss(self):
         from pamor_train.train import prior_stage
         log = common_log([1.0, 0.8, 0.7, 0.69, 0.70, 0.695, 0.699])

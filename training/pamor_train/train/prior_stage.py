@@ -12,7 +12,12 @@ with `data.balanced_weights` (equal chances per action x valence-arousal cell) i
 Distributed: under `torchrun --nproc_per_node N` (gloo on CPU, NCCL on GPUs) every process draws the
 same global batch from the same seeded generator and trains on its own contiguous 1/N of it; the
 gradients are averaged by DistributedDataParallel, so N processes take the same steps as one
-process with the whole batch (tests/test_train.py checks this with 2 processes)."""
+process with the whole batch (tests/test_train.py checks this with 2 processes).
+
+Motion space (the ablation of docs/evaluation.md, "space": "motion" in the stage config): the
+diffusion variable is the window's 8 normalised future feature frames (552 numbers) instead of
+the MVAE latent; the prediction is the motion itself, and the motion terms apply to it directly."""
+import dataclasses
 import os
 import time
 
@@ -78,12 +83,14 @@ class HeldOut:
     """A fixed held-out probe: n held-out windows with fixed diffusion steps, noise and conditions
     (never dropped), scored by the Huber loss on z0 — the convergence criterion's signal."""
 
-    def __init__(self, condition, windows, mvae, text_table, dev, n: int = 1024, steps: int = 100):
+    def __init__(self, condition, windows, mvae, text_table, dev, n: int = 1024, steps: int = 100,
+                 motion_space: bool = False):
         g = torch.Generator().manual_seed(99)
         self.idx = torch.randint(len(windows), (min(n, len(windows)),), generator=g)
         with torch.no_grad():
             x = mvae.norm.normalize(windows.batch(self.idx).to(dev))
-            self.z0 = mvae.to_diffusion(mvae.encode(x)[0])
+            H = mvae.cfg.history
+            self.z0 = x[:, H:].reshape(len(self.idx), -1) if motion_space else mvae.to_diffusion(mvae.encode(x)[0])
         self.hist = x[:, :mvae.cfg.history]
         self.cond = condition_batch(condition, windows, self.idx, text_table, g).to(dev)
         self.t = torch.randint(steps, (len(self.idx),), generator=g).to(dev)
@@ -118,6 +125,9 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
     rank, world = common.dist_info()
     dev = common.setup(tcfg["seed"] + {"text": 0, "valence": 1, "arousal": 2, "joint": 3}[condition], threads)
     pcfg = cfg.prior_config(condition)
+    motion_space = tcfg.get("space", "latent") == "motion"
+    if motion_space:  # the ablation: the 8 normalised future frames themselves are the diffusion variable
+        pcfg = dataclasses.replace(pcfg, space="motion", latent=cfg.mvae.future * cfg.mvae.features)
     prior = LatentPrior(pcfg).to(dev)
     if tcfg.get("init") is not None:
         prior.load_state_dict(tcfg["init"])
@@ -138,12 +148,12 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
     step, log, ck = common.resume(ck_path, {"model": prior}, opt, gen, f"prior {condition}")
     done = bool(ck.get("converged"))   # a resumed run whose held-out loss had gone flat stays stopped
     model = torch.nn.parallel.DistributedDataParallel(prior) if world > 1 else prior
-    cache = LatentCache(mvae, windows, dev) if tcfg.get("cache_latents", True) else None
+    cache = LatentCache(mvae, windows, dev) if tcfg.get("cache_latents", True) and not motion_space else None
     weights = data_mod.balanced_weights(windows, tcfg.get("balance_bins", 5), tcfg.get("balance_min", 50)) \
         if tcfg.get("balance") else None
     w = tcfg["weights"]
     es = tcfg.get("early_stop")
-    probe = HeldOut(condition, held, mvae, text_table, dev) if held is not None and es else None
+    probe = HeldOut(condition, held, mvae, text_table, dev, motion_space=motion_space) if held is not None and es else None
     bar = common.Progress(steps, f"prior {condition}", start=step) if rank == 0 else None
     prior.train()
     t_start, first = time.time(), step
@@ -158,10 +168,12 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
         cond = condition_batch(condition, windows, idx, text_table, gen)
         uncond = torch.rand(batch, generator=gen) < tcfg.get("cond_dropout", 0.1)
         t = torch.randint(cfg.diffusion.steps, (batch,), generator=gen)
-        noise = torch.randn(batch, cfg.mvae.latent, generator=gen)
+        noise = torch.randn(batch, pcfg.latent, generator=gen)
         idx, cond, uncond, t, noise = idx[mine], cond[mine].to(dev), uncond[mine].to(dev), t[mine].to(dev), noise[mine].to(dev)
         x = mvae.norm.normalize(windows.batch(idx).to(dev))
-        if cache is not None:
+        if motion_space:
+            z0 = x[:, H:].reshape(len(idx), -1)
+        elif cache is not None:
             z0 = cache(idx, x)
         else:
             with torch.no_grad():
@@ -173,7 +185,8 @@ def train(cfg, condition: str, tcfg: dict, mvae, windows, text_table, out_dir: s
         # The decoded-motion terms back-propagate through the frozen decoder, which costs more than
         # the prior itself: they see every `every`-th sample.
         d = slice(0, local, every)
-        rec = mvae.decode(mvae.from_diffusion(z0_hat[d]), hist[d])
+        rec = z0_hat[d].reshape(-1, cfg.mvae.future, cfg.mvae.features) if motion_space \
+            else mvae.decode(mvae.from_diffusion(z0_hat[d]), hist[d])
         recon = ((rec - target[d]) ** 2).mean()
         terms = motion_terms(rec, target[d], hist[d], mvae.norm, floor=w.get("floor", 0.0) > 0)
         loss = huber + w["recon"] * recon + w["fk"] * terms["fk"] + w["tdiff"] * terms["tdiff"]
