@@ -4,7 +4,8 @@
 #   scripts/test.sh --sanitize   the core and DDS tests under AddressSanitizer + UBSan, build-sanitize/
 #     (at -O1 with line tables only, as the sanitizers' documentation suggests: the same checks,
 #     a cheaper compile than -O2 -g; the tool without the paper preset, which no test runs; not the
-#     pure-Python training tests, which run no C++ and are run by the first form)
+#     pure-Python training tests, which run no C++, nor the evaluation protocol's end-to-end test,
+#     which scores Python code through the same pamor commands other tests check: both are run by the first form)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -15,7 +16,7 @@ if [ "${1:-}" = --sanitize ]; then
     -DPAMOR_WARNINGS_AS_ERRORS=ON -DPAMOR_TOOL_PRESETS="small;tiny" -DPAMOR_BUILD_PRESETS=OFF -DPAMOR_SANITIZE=address,undefined -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E '^(install_and_find_package|training_unittests)$'
+    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E '^(install_and_find_package|training_unittests|metrics_command)$'
   exit 0
 fi
 
