@@ -91,8 +91,9 @@ def score(ev: E.Evaluator, feats: np.ndarray, labels: np.ndarray, text_of_class:
     out = {"fid": M.fid(ref, e), "r1": rp[1], "r2": rp[2], "r3": rp[3], "mm_dist": M.matching_distance(e, t),
            "diversity": M.diversity(e, min(300, len(e)), rng),  # 300 pairs in the protocol; fewer in quick runs
            "multimodality": M.multimodality([e[labels == c] for c in classes], 10, rng),
-           "accuracy": M.accuracy(ev.classify(e), labels), "jerk": jerk_median(feats)}
+           "jerk": jerk_median(feats)}
     pred = ev.classify(e)
+    out["accuracy"] = M.accuracy(pred, labels)
     out["accuracy_per_class"] = {int(c): float(np.mean(pred[labels == c] == c)) for c in classes}
     out["predicted"] = pred.tolist()
     if va is not None:
@@ -225,8 +226,7 @@ def load_single(folder: str, model_dir: str):
     text encoder are the ones the prior was trained with."""
     from . import safetensors_io
     from .diffusion import cosine_alphas_cumprod
-    from .export import SCHEDULE_TENSOR, _fill, _load_component, load_model
-    from .prior import LatentPrior
+    from .export import load_model, load_prior
     path = os.path.join(folder, "manifest.json")
     try:
         with open(path, encoding="utf-8") as f:
@@ -245,13 +245,8 @@ def load_single(folder: str, model_dir: str):
         ppath = os.path.join(folder, m["prior"])
         if safetensors_io.sha256_file(ppath) != m["sha256"][m["prior"]]:
             raise ValueError(f"{ppath}: SHA-256 differs from {path} (changed or corrupted)")
-        tensors, meta = _load_component(ppath, "prior")
         d = bundle["config"].diffusion
-        abar = tensors.pop(SCHEDULE_TENSOR, None)
-        if abar is None or not np.array_equal(abar, cosine_alphas_cumprod(d.steps, d.cosine_s, d.max_beta)):
-            raise ValueError(f"{ppath}: '{SCHEDULE_TENSOR}' is missing or differs from the model's schedule")
-        prior = LatentPrior(C.from_json(C.PriorConfig, meta["config"]))
-        _fill(prior, tensors, ppath)
+        prior = load_prior(ppath, C.JOINT_CONDITION, cosine_alphas_cumprod(d.steps, d.cosine_s, d.max_beta))
         bundle["priors"] = {C.JOINT_CONDITION: prior.eval()}
         g = m["guidance"]
         bundle["config"].diffusion.guidance = (g["text"], g["valence"], g["arousal"])

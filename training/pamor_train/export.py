@@ -158,6 +158,21 @@ def _fill(module: torch.nn.Module, tensors: Dict[str, np.ndarray], path: str) ->
                             for k, v in tensors.items()})
 
 
+def load_prior(path: str, condition: str, abar_ref: np.ndarray) -> LatentPrior:
+    """One prior file: its component metadata, its condition and its stored schedule (which must be
+    `abar_ref`, the model's) checked, its tensors filled in."""
+    tensors, meta = _load_component(path, "prior")
+    abar = tensors.pop(SCHEDULE_TENSOR, None)
+    if abar is None or abar.dtype != np.float64 or not np.array_equal(abar, abar_ref):
+        raise ValueError(f"{path}: '{SCHEDULE_TENSOR}' is missing or differs from the cosine schedule")
+    cfg = C.from_json(C.PriorConfig, meta["config"])
+    if cfg.condition != condition:
+        raise ValueError(f"{path}: prior condition {cfg.condition!r}, manifest says {condition!r}")
+    prior = LatentPrior(cfg)
+    _fill(prior, tensors, path)
+    return prior
+
+
 def load_model(model_dir: str, device: str = "cpu", dtype: torch.dtype = torch.float32) -> ModelBundle:
     manifest_path = os.path.join(model_dir, "manifest.json")
     try:
@@ -200,17 +215,8 @@ def load_model(model_dir: str, device: str = "cpu", dtype: torch.dtype = torch.f
     abar_ref = cosine_alphas_cumprod(diffusion_cfg.steps, diffusion_cfg.cosine_s, diffusion_cfg.max_beta)
     prior_cfg = None
     for cond, name in comps["priors"].items():
-        path = os.path.join(model_dir, name)
-        tensors, meta = _load_component(path, "prior")
-        abar = tensors.pop(SCHEDULE_TENSOR, None)
-        if abar is None or abar.dtype != np.float64 or not np.array_equal(abar, abar_ref):
-            raise ValueError(f"{path}: '{SCHEDULE_TENSOR}' is missing or differs from the cosine schedule")
-        prior_cfg = C.from_json(C.PriorConfig, meta["config"])
-        if prior_cfg.condition != cond:
-            raise ValueError(f"{path}: prior condition {prior_cfg.condition!r}, manifest says {cond!r}")
-        prior = LatentPrior(prior_cfg)
-        _fill(prior, tensors, path)
-        priors[cond] = prior
+        priors[cond] = load_prior(os.path.join(model_dir, name), cond, abar_ref)
+        prior_cfg = priors[cond].cfg
 
     cfg = C.ModelConfig(preset=manifest.get("preset", "custom"), mvae=mvae.cfg,
                         prior=prior_cfg or C.preset("small").prior, text_encoder=text.cfg, diffusion=diffusion_cfg)
