@@ -5,12 +5,20 @@
 # (median of the runs' medians, range, ratio to each run's own floor). Variants the CPU lacks are
 # refused by the launcher and reported as skipped.
 #
-#   bench/variants.sh [--rounds N] DISPATCH_PAMOR [NATIVE_PAMOR]
+#   bench/variants.sh [--rounds N] [--configs "PRESET THREADS PRECISION,..."] DISPATCH_PAMOR [NATIVE_PAMOR]
 #   e.g. bench/variants.sh --rounds 3 build-dispatch/tools/pamor build/tools/pamor
+#        bench/variants.sh --configs "paper 1 int8,paper 1 bf16" build-vnni/tools/pamor
 set -euo pipefail
 rounds=3
-[ "${1:-}" = --rounds ] && { rounds=$2; shift 2; }
-dispatch=${1:?usage: bench/variants.sh [--rounds N] DISPATCH_PAMOR [NATIVE_PAMOR]}
+configs="paper 1 fp32,small 1 fp32"
+while [ $# -gt 0 ]; do
+  case $1 in
+    --rounds) rounds=$2; shift 2 ;;
+    --configs) configs=$2; shift 2 ;;
+    *) break ;;
+  esac
+done
+dispatch=${1:?usage: bench/variants.sh [--rounds N] [--configs "PRESET THREADS PRECISION,..."] DISPATCH_PAMOR [NATIVE_PAMOR]}
 native=${2:-}
 variants=$(ls "$(dirname "$dispatch")"/pamor-cli-*.so 2>/dev/null | sed 's/.*pamor-cli-//; s/\.so$//' | sort)
 [ -n "$variants" ] || { echo "variants.sh: no pamor-cli-*.so beside $dispatch (configure with -DPAMOR_CPU_DISPATCH=ON)" >&2; exit 2; }
@@ -18,7 +26,8 @@ out=$(mktemp)
 trap 'rm -f "$out"' EXIT
 echo "# $(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //'), $(nproc) CPUs"
 for round in $(seq 1 "$rounds"); do
-  for cfg in "paper 1 fp32" "small 1 fp32"; do
+  IFS=, read -r -a cfgs <<< "$configs"
+  for cfg in "${cfgs[@]}"; do
     read -r preset threads precision <<< "$cfg"
     for v in $variants ${native:+native}; do
       if [ "$v" = native ]; then cmd=("$native"); else cmd=(env PAMOR_CPU="$v" "$dispatch"); fi

@@ -635,6 +635,11 @@ TEST(LinearFormats, IsaKernelsInUse) {
   EXPECT_TRUE(nn::panel_quantises_inputs(nn::WeightFormat::i8));  // sdot
   EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::bf16));
 #endif
+#if defined(__AVXVNNI__) && defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__) && !defined(PAMOR_NN_PORTABLE_ONLY)
+  EXPECT_TRUE(nn::panel_quantises_inputs(nn::WeightFormat::i8));  // vpdpbusd on 256 bits
+  EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::bf16));
+  EXPECT_STREQ(nn::linear_kernel_name(), "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 avx-vnni vpdpbusd)");
+#endif
 #if defined(__AVX512VNNI__) && defined(__AVX512BW__)
   EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::i8));
 #endif

@@ -33,6 +33,7 @@ enum CpuFeature : std::uint32_t {
   kAvx512vl = 1u << 7,
   kAvx512vnni = 1u << 8,
   kAvx512bf16 = 1u << 9,
+  kAvxvnni = 1u << 10,  ///< AVX-VNNI: the VEX-encoded (256-bit) vpdpbusd, without AVX-512
 };
 
 struct CpuFeatureName {
@@ -43,7 +44,7 @@ inline constexpr CpuFeatureName kCpuFeatureNames[] = {
     {kSse2, "sse2"},         {kAvx2, "avx2"},         {kFma, "fma"},
     {kAvx512f, "avx512f"},   {kAvx512bw, "avx512bw"}, {kAvx512cd, "avx512cd"},
     {kAvx512dq, "avx512dq"}, {kAvx512vl, "avx512vl"}, {kAvx512vnni, "avx512vnni"},
-    {kAvx512bf16, "avx512bf16"},
+    {kAvx512bf16, "avx512bf16"}, {kAvxvnni, "avxvnni"},
 };
 
 using CpuFeatures = std::uint32_t;
@@ -54,11 +55,15 @@ struct CpuVariant {
   CpuFeatures requires;  ///< every feature its compile flags allow the compiler to use
 };
 
-/// Every variant, fastest first: the launcher takes the first one compiled that the CPU runs.
+/// Every variant, fastest first: the launcher takes the first one compiled that the CPU runs. A
+/// variant whose requirements include another's always comes before it; avx512 and avx2-vnni need
+/// different things (Ice Lake and Zen 4 have AVX-512 without AVX-VNNI, Alder Lake the reverse), and
+/// a CPU with both runs avx512's wider panels.
 inline constexpr CpuVariant kCpuVariants[] = {
     {"avx512-bf16", "AVX-512 F/BW/CD/DQ/VL with VNNI and BF16",
      kSse2 | kAvx2 | kFma | kAvx512f | kAvx512bw | kAvx512cd | kAvx512dq | kAvx512vl | kAvx512vnni | kAvx512bf16},
     {"avx512", "AVX-512 F/BW/CD/DQ/VL", kSse2 | kAvx2 | kFma | kAvx512f | kAvx512bw | kAvx512cd | kAvx512dq | kAvx512vl},
+    {"avx2-vnni", "AVX2, FMA and AVX-VNNI", kSse2 | kAvx2 | kFma | kAvxvnni},
     {"avx2", "AVX2 and FMA", kSse2 | kAvx2 | kFma},
     {"x86-64", "SSE2, the x86-64 baseline", kSse2},
 };
@@ -90,6 +95,10 @@ inline CpuFeatures detect_cpu() noexcept {
   if (fma) f |= kFma;
   if (__get_cpuid_count(7, 0, &a, &b, &c, &d)) {
     if (b & (1u << 5)) f |= kAvx2;
+    const std::uint32_t max_sub = a;  // leaf 7's highest sub-leaf
+    unsigned a1 = 0, b1 = 0, c1 = 0, d1 = 0;
+    const bool leaf71 = max_sub >= 1 && __get_cpuid_count(7, 1, &a1, &b1, &c1, &d1);
+    if (leaf71 && (a1 & (1u << 4))) f |= kAvxvnni;
     if (os_avx512) {
       if (b & (1u << 16)) f |= kAvx512f;
       if (b & (1u << 17)) f |= kAvx512dq;
@@ -97,7 +106,7 @@ inline CpuFeatures detect_cpu() noexcept {
       if (b & (1u << 30)) f |= kAvx512bw;
       if (b & (1u << 31)) f |= kAvx512vl;
       if (c & (1u << 11)) f |= kAvx512vnni;
-      if (a >= 1 && __get_cpuid_count(7, 1, &a, &b, &c, &d) && (a & (1u << 5))) f |= kAvx512bf16;
+      if (leaf71 && (a1 & (1u << 5))) f |= kAvx512bf16;
     }
   }
 #endif

@@ -11,8 +11,8 @@
 // once.
 //
 // Every format is multiplied in fp32, as the portable row kernel does (the same numbers up to the
-// order of the additions; bf16 and int8 inputs are not rounded), except int8 on an aarch64 target
-// with the dot-product instructions (sdot, at the end of this file): a 32-bit lane of a weight vector
+// order of the additions; bf16 and int8 inputs are not rounded), except int8 where the target has
+// integer dot products (NEON sdot, AVX-VNNI: at the end of this file). A 32-bit lane of a weight vector
 // holds one output's G consecutive inputs (G = 1 fp32, 2 bf16, 4 int8), and phase k of the vector,
 // the lanes' k-th weights widened to fp32 by shifts, meets input G g + k broadcast:
 //
@@ -43,10 +43,17 @@
     ((XSIMD_WITH_AVX2 && XSIMD_WITH_FMA3_AVX2 && !XSIMD_WITH_AVX512F) || XSIMD_WITH_NEON64)
 #define PAMOR_NN_PANELS_VECTOR 1
 #endif
-// int8 panels on sdot (below) where the aarch64 target has the dot-product instructions.
+// int8 panels on integer dot products (below): sdot where the aarch64 target has the dot-product
+// instructions, vpdpbusd where the x86-64 target has AVX-VNNI (-mavxvnni, or -march= a CPU with it).
 #if defined(PAMOR_NN_PANELS_VECTOR) && XSIMD_WITH_NEON64 && defined(__ARM_FEATURE_DOTPROD)
 #define PAMOR_NN_SDOT_NEON 1
+#define PAMOR_NN_INT_DOTS 1
 #include <arm_neon.h>
+#endif
+#if defined(PAMOR_NN_PANELS_VECTOR) && XSIMD_WITH_AVX2 && defined(__AVXVNNI__)
+#define PAMOR_NN_AVXVNNI 1
+#define PAMOR_NN_INT_DOTS 1
+#include <immintrin.h>
 #endif
 
 #if defined(PAMOR_NN_PANELS_VECTOR)
@@ -169,30 +176,105 @@ inline void panels_of(const LinearWeights& lw, const float* x, float* y, ThreadP
   simd::run_output_rows<In * Out * 4 / Fmt::kGroup, Out, kPanelOutputs>(rows, pool);  // 4, 2 or 1 byte a weight
 }
 
-#if defined(PAMOR_NN_SDOT_NEON)
-// int8 with the dot-product instructions of ARMv8.2 (`sdot`, __ARM_FEATURE_DOTPROD: the Jetson
-// Orin's Cortex-A78AE has them). As the AVX-512 VNNI kernel does, the inputs are quantised per row,
-// symmetric, once per call, by the same rule:
+#if defined(PAMOR_NN_INT_DOTS)
+// int8 on integer dot products: `sdot` on aarch64 with the dot-product instructions of ARMv8.2
+// (__ARM_FEATURE_DOTPROD: the Jetson Orin's Cortex-A78AE has them), and AVX-VNNI's 256-bit
+// `vpdpbusd` on x86-64 (__AVXVNNI__: Intel since Alder Lake, AMD since Zen 5). As the AVX-512 VNNI
+// kernel does, the inputs are quantised per row, symmetric, once per call, by the same rule:
 //
 //   s[r] = max_i |x[r][i]| / 127,  q[r][i] = round_to_nearest_even(x[r][i] * (127 / max_i |x[r][i]|))
 //   y[r][o] = float(sum_i w[o][i] q[r][i]) * (s[r] * row_scale[o]) + bias[o]
 //
-// (a row of zeros gives s = 0, a row holding an inf or NaN gives NaN). sdot multiplies signed by
-// signed bytes, so the panels keep the weights as stored. A lane of a weight vector holds one
-// output's 4 consecutive weights (panel_layout.hpp, G = 4), and the 4 quantised inputs of the group
-// are broadcast to every lane: one sdot adds 16 products, 4 times the fp32 kernel's work per
-// instruction. The integer sums are exact, so the only roundings are the quantisation and the
+// (a row of zeros gives s = 0, a row holding an inf or NaN gives NaN). A lane of a weight vector
+// holds one output's 4 consecutive weights (panel_layout.hpp, G = 4), and the 4 quantised inputs of
+// the group are broadcast to every lane: one instruction adds 4 products a lane, 4 times the fp32
+// kernel's work. The integer sums are exact, so the only roundings are the quantisation and the
 // last line, and the results are those of the AVX-512 VNNI kernels.
-namespace sdot {
+//
+// The panels keep the signed weights on both ISAs, the same bytes as the fp32-widening kernel
+// above reads, so translation units compiled with and without AVX-VNNI share one layout. sdot
+// multiplies signed by signed bytes. vpdpbusd multiplies unsigned by signed ones, so there the
+// inputs are stored as q + 128 and the 128 * sum_i w[o][i] this adds is taken off again: the panel's
+// weights are dotted once with bytes of 128 (panel_sums), before its row blocks.
+namespace idot {
 
+using Acc = Words;  // 4 (NEON) or 8 (AVX2) int32 sums
+#if defined(PAMOR_NN_SDOT_NEON)
 /// Rows of a block: 20 accumulators + 2 weight vectors + 1 broadcast input of the 32 registers.
 inline constexpr std::size_t kRowBlock = 10;
+using Quant = std::int8_t;
+#else
+/// Rows of a block: 10 accumulators + 2 weight vectors + the broadcast input of the 16 registers.
+inline constexpr std::size_t kRowBlock = 5;
+using Quant = std::uint8_t;  // q + 128
+#endif
 /// Upper bound of the stack buffer for the quantised inputs; more rows are done in groups.
 inline constexpr std::size_t kPrepBytes = 64 * 1024;
 template <std::size_t In> inline constexpr std::size_t kGroupRows = In <= kPrepBytes ? kPrepBytes / In : 1;
 
+/// 4 quantised inputs from 4 floats already multiplied by 127 / max: rounded to nearest even
+/// whatever the FPU's rounding mode, |v| <= 127 (+ rounding) fits.
+inline void quantise_quad(const float* v, Quant* q) noexcept {
+#if defined(PAMOR_NN_SDOT_NEON)
+  const int32x4_t n = vcvtnq_s32_f32(vld1q_f32(v));  // FCVTNS: nearest, ties to even
+  const int16x4_t h = vqmovn_s32(n);
+  const int8x8_t b = vqmovn_s16(vcombine_s16(h, h));
+  const std::int32_t quad = vget_lane_s32(vreinterpret_s32_s8(b), 0);
+  std::memcpy(q, &quad, sizeof quad);
+#else
+  const __m128i n = _mm_cvtps_epi32(_mm_round_ps(_mm_loadu_ps(v), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+  const __m128i u = _mm_add_epi32(n, _mm_set1_epi32(128));  // 1 .. 255
+  const __m128i b = _mm_packus_epi16(_mm_packs_epi32(u, u), _mm_setzero_si128());
+  const std::int32_t quad = _mm_cvtsi128_si32(b);
+  std::memcpy(q, &quad, sizeof quad);
+#endif
+}
+
 /// Quantises one row of In inputs (In % 4 == 0) into q; returns its scale.
-template <std::size_t In> inline float quantise_row(const float* x, std::int8_t* q) noexcept {
+#if defined(PAMOR_NN_AVXVNNI)
+template <std::size_t In> inline float quantise_row(const float* x, Quant* q) noexcept {
+  static_assert(In % 4 == 0, "int8 panels take whole groups of 4 inputs");
+  constexpr std::size_t kFull = In / 8 * 8;
+  const __m256 abs_mask = _mm256_castsi256_ps(_mm256_set1_epi32(0x7fffffff));
+  const __m256 inf = _mm256_set1_ps(__builtin_inff());
+  __m256 amax = _mm256_setzero_ps(), bad = _mm256_setzero_ps();  // bad: lanes that saw an inf or NaN
+  for (std::size_t i = 0; i < kFull; i += 8) {
+    const __m256 a = _mm256_and_ps(_mm256_loadu_ps(x + i), abs_mask);
+    bad = _mm256_or_ps(bad, _mm256_cmp_ps(a, inf, _CMP_NLT_UQ));
+    amax = _mm256_max_ps(amax, a);
+  }
+  __m128 m4 = _mm_max_ps(_mm256_castps256_ps128(amax), _mm256_extractf128_ps(amax, 1));
+  __m128 bad4 = _mm_or_ps(_mm256_castps256_ps128(bad), _mm256_extractf128_ps(bad, 1));
+  if constexpr (In % 8 != 0) {
+    const __m128 a = _mm_and_ps(_mm_loadu_ps(x + kFull), _mm256_castps256_ps128(abs_mask));
+    bad4 = _mm_or_ps(bad4, _mm_cmp_ps(a, _mm256_castps256_ps128(inf), _CMP_NLT_UQ));
+    m4 = _mm_max_ps(m4, a);
+  }
+  m4 = _mm_max_ps(m4, _mm_movehl_ps(m4, m4));
+  const float m = _mm_cvtss_f32(_mm_max_ss(m4, _mm_shuffle_ps(m4, m4, 1)));
+  const bool any_bad = _mm_movemask_ps(bad4) != 0;
+  if (any_bad || m == 0.0f) {
+    std::memset(q, 128, In);  // q = 0
+    return any_bad ? __builtin_nanf("") : 0.0f;
+  }
+  const __m256 inv = _mm256_set1_ps(127.0f / m);
+  const __m256i offset = _mm256_set1_epi32(128);
+  for (std::size_t i = 0; i < kFull; i += 8) {
+    // Rounded to nearest even whatever MXCSR says; |x * inv| <= 127 (+ rounding), so q + 128 is 1..255.
+    const __m256 v = _mm256_round_ps(_mm256_mul_ps(_mm256_loadu_ps(x + i), inv), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    const __m256i n = _mm256_add_epi32(_mm256_cvtps_epi32(v), offset);
+    const __m128i w = _mm_packus_epi32(_mm256_castsi256_si128(n), _mm256_extracti128_si256(n, 1));
+    _mm_storel_epi64(reinterpret_cast<__m128i*>(q + i), _mm_packus_epi16(w, w));
+  }
+  if constexpr (In % 8 != 0) {
+    const float* t = x + kFull;
+    const float v[4] = {t[0] * (127.0f / m), t[1] * (127.0f / m), t[2] * (127.0f / m), t[3] * (127.0f / m)};
+    quantise_quad(v, q + kFull);
+  }
+  return m / 127.0f;
+}
+#else
+template <std::size_t In> inline float quantise_row(const float* x, Quant* q) noexcept {
   static_assert(In % 4 == 0, "int8 panels take whole groups of 4 inputs");
   float m = 0.0f;
   bool bad = false;
@@ -207,34 +289,44 @@ template <std::size_t In> inline float quantise_row(const float* x, std::int8_t*
   }
   const float inv = 127.0f / m;
   for (std::size_t i = 0; i < In; i += 4) {
-    // FCVTNS: round to nearest, ties to even, whatever FPCR says; |x * inv| <= 127 fits.
-    const int32x4_t n = vcvtnq_s32_f32(vmulq_n_f32(vld1q_f32(x + i), inv));
-    const int16x4_t h = vqmovn_s32(n);
-    const int8x8_t b = vqmovn_s16(vcombine_s16(h, h));
-    const std::int32_t quad = vget_lane_s32(vreinterpret_s32_s8(b), 0);
-    std::memcpy(q + i, &quad, sizeof quad);
+    const float v[4] = {x[i] * inv, x[i + 1] * inv, x[i + 2] * inv, x[i + 3] * inv};
+    quantise_quad(v, q + i);
   }
   return m / 127.0f;
 }
+#endif
 
-/// acc[h][r] = the 2 x 4 outputs of one panel against R quantised rows (In bytes apart).
+/// acc[h][r] += the products of one group's two weight vectors with row r's 4 inputs (quad).
+inline Acc dot4(Acc acc, const Acc& w, std::int32_t quad) noexcept {
+#if defined(PAMOR_NN_SDOT_NEON)
+  return vdotq_s32(acc, vreinterpretq_s8_s32(w), vreinterpretq_s8_s32(vdupq_n_s32(quad)));
+#else
+  return _mm256_dpbusd_avx_epi32(acc, _mm256_set1_epi32(quad), w);
+#endif
+}
+
+/// acc[h][r] = the 2 x kLanes outputs of one panel against R quantised rows (In bytes apart).
 template <std::size_t R, std::size_t In>
-PAMOR_NN_NOINLINE void panel_dots(const unsigned char* panel, const std::int8_t* q, int32x4_t (&acc)[2][R]) noexcept {
-  int32x4_t a0[R], a1[R];
+PAMOR_NN_NOINLINE void panel_dots(const unsigned char* panel, const Quant* q, Acc (&acc)[2][R]) noexcept {
+  Acc a0[R], a1[R];
   PAMOR_NN_UNROLL
-  for (std::size_t r = 0; r < R; ++r) a0[r] = a1[r] = vdupq_n_s32(0);
+  for (std::size_t r = 0; r < R; ++r) a0[r] = a1[r] = Acc(0);
+  constexpr std::size_t kGroupsPerLine = kGroupBytes >= 64 ? 1 : 64 / kGroupBytes;
   for (std::size_t g = 0; g < In / 4; ++g) {
     const unsigned char* w = panel + g * kGroupBytes;
-    if (g % 2 == 0) prefetch(w + kPrefetchBytes);  // two 32-byte groups per cache line
-    const int8x16_t w0 = vld1q_s8(reinterpret_cast<const std::int8_t*>(w));
-    const int8x16_t w1 = vld1q_s8(reinterpret_cast<const std::int8_t*>(w) + 16);
+    if constexpr (kGroupsPerLine == 1) {
+      for (std::size_t b = 0; b < kGroupBytes; b += 64) prefetch(w + b + kPrefetchBytes);
+    } else if (g % kGroupsPerLine == 0) {
+      prefetch(w + kPrefetchBytes);
+    }
+    const Acc w0 = Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w));
+    const Acc w1 = Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w) + kLanes);
     PAMOR_NN_UNROLL
     for (std::size_t r = 0; r < R; ++r) {
       std::int32_t quad;
       std::memcpy(&quad, q + r * In + 4 * g, sizeof quad);
-      const int8x16_t xb = vreinterpretq_s8_s32(vdupq_n_s32(quad));
-      a0[r] = vdotq_s32(a0[r], w0, xb);
-      a1[r] = vdotq_s32(a1[r], w1, xb);
+      a0[r] = dot4(a0[r], w0, quad);
+      a1[r] = dot4(a1[r], w1, quad);
     }
   }
   PAMOR_NN_UNROLL
@@ -244,32 +336,53 @@ PAMOR_NN_NOINLINE void panel_dots(const unsigned char* panel, const std::int8_t*
   }
 }
 
-/// y (Rows x Out) for int8 weights in panels of 8, the inputs quantised per row (above).
+/// sums[h] = 128 * the sum of each output's weights in one panel (what vpdpbusd's q + 128 adds).
+/// A pass of its own rather than two more accumulators in panel_dots: those would take the 16th
+/// register, and GCC then spills every accumulator on every group. It also brings the panel into
+/// cache for the row blocks that follow.
+template <std::size_t In> PAMOR_NN_NOINLINE void panel_sums(const unsigned char* panel, Acc (&sums)[2]) noexcept {
+  Acc s0(0), s1(0);
+  for (std::size_t g = 0; g < In / 4; ++g) {
+    const unsigned char* w = panel + g * kGroupBytes;
+    prefetch(w + kPrefetchBytes);
+    s0 = dot4(s0, Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w)), std::int32_t(0x80808080u));
+    s1 = dot4(s1, Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w) + kLanes), std::int32_t(0x80808080u));
+  }
+  sums[0] = s0;
+  sums[1] = s1;
+}
+
+/// y (Rows x Out) for int8 weights in panels, the inputs quantised per row (above).
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
   constexpr std::size_t kPanelBytes = In / 4 * kGroupBytes;
   constexpr std::size_t GR = kGroupRows<In> < Rows ? kGroupRows<In> : Rows;
+  constexpr bool kOffsetInputs = !std::is_signed_v<Quant>;
   const auto* w = static_cast<const unsigned char*>(lw.weight);
   auto group = [&](auto group_rows, std::size_t g0) {
     constexpr std::size_t N = decltype(group_rows)::value;
-    alignas(64) std::int8_t q[N * In];
+    alignas(64) Quant q[N * In];
     float scale[N];
     for (std::size_t r = 0; r < N; ++r) scale[r] = quantise_row<In>(x + (g0 + r) * In, q + r * In);
     float* yg = y + g0 * Out;
     auto rows = [&](std::size_t begin, std::size_t end) noexcept {
-      for (std::size_t p = begin / kPanelOutputs; p < end / kPanelOutputs; ++p)
+      for (std::size_t p = begin / kPanelOutputs; p < end / kPanelOutputs; ++p) {
+        Acc sums[2] = {Acc(0), Acc(0)};
+        if constexpr (kOffsetInputs) panel_sums<In>(w + p * kPanelBytes, sums);
         simd::for_row_blocks_of<N, kRowBlock>([&](auto block_rows, std::size_t r0) {
           constexpr std::size_t R = decltype(block_rows)::value;
-          int32x4_t acc[2][R];
+          Acc acc[2][R];
           panel_dots<R, In>(w + p * kPanelBytes, q + r0 * In, acc);
           for (std::size_t h = 0; h < 2; ++h) {
             const std::size_t o = p * kPanelOutputs + h * kLanes;
-            const float32x4_t b = lw.bias ? vld1q_f32(lw.bias + o) : vdupq_n_f32(0.0f);
-            const float32x4_t rs = vld1q_f32(lw.row_scale + o);
+            const Batch b = lw.bias ? Batch::load_unaligned(lw.bias + o) : Batch(0.0f);
+            const Batch rs = Batch::load_unaligned(lw.row_scale + o);
             for (std::size_t r = 0; r < R; ++r)
-              vst1q_f32(yg + (r0 + r) * Out + o, vfmaq_f32(b, vcvtq_f32_s32(acc[h][r]), vmulq_n_f32(rs, scale[r0 + r])));
+              xsimd::fma(xsimd::batch_cast<float>(acc[h][r] - sums[h]), rs * Batch(scale[r0 + r]), b)
+                  .store_unaligned(yg + (r0 + r) * Out + o);
           }
         });
+      }
     };
     simd::run_output_rows<In * Out, Out, kPanelOutputs>(rows, pool);
   };
@@ -277,8 +390,8 @@ inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadP
   if constexpr (Rows % GR > 0) group(std::integral_constant<std::size_t, Rows % GR>{}, Rows / GR * GR);
 }
 
-}  // namespace sdot
-#endif  // PAMOR_NN_SDOT_NEON
+}  // namespace idot
+#endif  // PAMOR_NN_INT_DOTS
 
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_panels(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
@@ -289,8 +402,8 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
       if constexpr (In % 2 == 0) return panels_of<PanelBf16, Rows, In, Out>(lw, x, y, pool);
       break;
     case WeightFormat::i8:
-#if defined(PAMOR_NN_SDOT_NEON)
-      if constexpr (In % 4 == 0) return sdot::linear_i8<Rows, In, Out>(lw, x, y, pool);
+#if defined(PAMOR_NN_INT_DOTS)
+      if constexpr (In % 4 == 0) return idot::linear_i8<Rows, In, Out>(lw, x, y, pool);
 #else
       if constexpr (In % 4 == 0) return panels_of<PanelI8, Rows, In, Out>(lw, x, y, pool);
 #endif
