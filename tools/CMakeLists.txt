@@ -30,7 +30,8 @@ function(pamor_tool_sources target)
     pamor/cmd_info.cpp
     pamor/cmd_bench.cpp
     pamor/cmd_quantize.cpp
-    pamor/cmd_retarget.cpp)
+    pamor/cmd_retarget.cpp
+    pamor/cmd_study.cpp)
   target_link_libraries(${target} PRIVATE pamor::core)
   foreach(preset IN LISTS PAMOR_TOOL_PRESETS)
     string(TOUPPER ${preset} PRESET)

@@ -12,3 +12,11 @@ if(TARGET pamor)
     $<$<TARGET_EXISTS:pamor_mujoco>:PAMOR_HAVE_MUJOCO=1> $<$<TARGET_EXISTS:pamor_mujoco_render>:PAMOR_HAVE_MUJOCO_RENDER=1>)
   add_dependencies(test_cli_no_mujoco pamor)
 endif()
+
+# The user study's scorer: its arithmetic on hand-made answers, and `pamor study score` end to end.
+if(TARGET pamor)
+  pamor_add_test(test_study test_study.cpp)
+  target_compile_definitions(test_study PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>")
+  target_include_directories(test_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
+  add_dependencies(test_study pamor)
+endif()

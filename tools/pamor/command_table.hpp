@@ -307,6 +307,14 @@ inline std::vector<CommandSpec> make_table() {
                                        std::to_string(retarget_defaults::kThreads) + ")"}},
                retarget_checks()});
 
+  t.push_back({"study", "pamor study score ANSWERS.json... --out DIR",
+               "score a user study's answers: Top-1, Top-3, weighted kappa, naturalness (docs/study.md)",
+               {{"--out", "DIR", "writes DIR/scores.json, DIR/scores.md and DIR/confusion-<method>.svg (created if\n"
+                                 "missing; each file written whole or not at all)"}},
+               "  ANSWERS.json: one rater's answers each (format pamor-study-answers, docs/study.md). Scores per\n"
+               "  method, per method and commanded emotion, and per rater and method; Top-1 and Top-3 with 95 %\n"
+               "  Wilson intervals (chance 1/8 and 3/8), kappa weighted by squared steps around the circumplex.\n"});
+
   namespace ld = lcm_defaults;
   const OptionSpec lcm_url{"--lcm-url", "URL", std::string("the LCM provider (default ") + ld::kUrl +
                                                    ": this host only;\non a robot's network ttl=255, see docs/lcm.md)"};

@@ -14,6 +14,7 @@ int cmd_info(int argc, char** argv);
 int cmd_bench(int argc, char** argv);
 int cmd_quantize(int argc, char** argv);
 int cmd_retarget(int argc, char** argv);
+int cmd_study(int argc, char** argv);
 // MuJoCo plugin commands; in a build without the plugin (or without a GL back end for render)
 // they report that and return 2 (cmd_mujoco_missing.cpp).
 int cmd_check(int argc, char** argv);

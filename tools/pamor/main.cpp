@@ -26,7 +26,7 @@ const Runner kRunners[] = {
     {"bench", pamor::cli::cmd_bench},   {"quantize", pamor::cli::cmd_quantize}, {"retarget", pamor::cli::cmd_retarget},
     {"send", pamor::cli::cmd_send},     {"log2csv", pamor::cli::cmd_log2csv},   {"serve", pamor::cli::cmd_serve},
     {"g1", pamor::cli::cmd_g1},         {"sim", pamor::cli::cmd_sim},
-    {"affect-sim", pamor::cli::cmd_affect_sim},
+    {"affect-sim", pamor::cli::cmd_affect_sim}, {"study", pamor::cli::cmd_study},
 };
 
 void print_overview() {
