@@ -10,6 +10,7 @@ option(PAMOR_BUILD_PRESETS "Build pamor::generator_presets: the Generator of the
 option(PAMOR_WITH_MUJOCO "Build plugins/mujoco (needs libmujoco-dev)" ON)
 option(PAMOR_WITH_LCM "Build plugins/lcm (needs liblcm-dev)" ON)
 option(PAMOR_WITH_DDS "Build plugins/dds (needs CycloneDDS)" ON)
+option(PAMOR_WITH_WEB "Build plugins/web, the live web view (needs Boost.Beast: libboost-dev)" ON)
 option(PAMOR_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(PAMOR_SANITIZE "" CACHE STRING "Sanitizers for tests and tools, e.g. address,undefined")
 option(PAMOR_STATIC "Link executables fully static (Jetson deployment from a newer glibc)" OFF)
@@ -79,7 +80,7 @@ if(PAMOR_BUILD_TESTS)
 endif()
 
 # --- plugins: each is skipped, with a message, when its dependency is missing --------------------
-set(PAMOR_PLUGINS mujoco lcm dds)
+set(PAMOR_PLUGINS mujoco lcm dds web)
 foreach(plugin IN LISTS PAMOR_PLUGINS)
   string(TOUPPER ${plugin} PLUGIN)
   if(PAMOR_WITH_${PLUGIN})

@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Installs the Debian 12 packages PAMoR needs, skipping any already present. Runs apt-get as root,
-# or through sudo. Usage: scripts/setup-debian.sh [build] [mujoco] [lcm] [dds] [python] [all]   (default: all)
+# or through sudo. Usage: scripts/setup-debian.sh [build] [mujoco] [lcm] [dds] [web] [python] [all]   (default: all)
 set -euo pipefail
 
 declare -A GROUP=(
@@ -10,15 +10,18 @@ declare -A GROUP=(
   [lcm]="liblcm-dev liblcm-bin"
   # CycloneDDS 0.10.2 (the version unitree_sdk2 uses), C API and idlc, for the G1 bridge; iproute2 for its netns tests
   [dds]="cyclonedds-dev cyclonedds-tools iproute2"
+  # Boost.Beast / Asio (header-only) for the web view's server; Chromium for its browser test (which also needs
+  # Node.js and npm, not installed here: the machine's own; without them that test is skipped)
+  [web]="libboost-dev chromium"
   [python]="python3-numpy python3-torch python3-regex python3-matplotlib libopenblas0-openmp"
 )
 groups=("$@")
 [ ${#groups[@]} -eq 0 ] && groups=(all)
-[ "${groups[0]}" = all ] && groups=(build mujoco lcm dds python)
+[ "${groups[0]}" = all ] && groups=(build mujoco lcm dds web python)
 
 wanted=()
 for g in "${groups[@]}"; do
-  [ -n "${GROUP[$g]+x}" ] || { echo "setup-debian: unknown group '$g' (build, mujoco, lcm, dds, python, all)" >&2; exit 2; }
+  [ -n "${GROUP[$g]+x}" ] || { echo "setup-debian: unknown group '$g' (build, mujoco, lcm, dds, web, python, all)" >&2; exit 2; }
   for pkg in ${GROUP[$g]}; do
     dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || wanted+=("$pkg")
   done

@@ -11,7 +11,7 @@ cd "$(dirname "$0")/.."
 jobs=$(nproc)
 
 if [ "${1:-}" = --sanitize ]; then
-  scripts/setup-debian.sh build dds
+  scripts/setup-debian.sh build dds web
   cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" \
     -DPAMOR_WARNINGS_AS_ERRORS=ON -DPAMOR_TOOL_PRESETS="small;tiny" -DPAMOR_BUILD_PRESETS=OFF -DPAMOR_SANITIZE=address,undefined -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize -j"$jobs"
@@ -21,6 +21,12 @@ if [ "${1:-}" = --sanitize ]; then
 fi
 
 scripts/setup-debian.sh all
+# playwright-core for the web view's Chromium test, at the version package-lock.json pins (npm registry).
+if command -v npm >/dev/null; then
+  npm ci --prefix plugins/web/ui --no-audit --no-fund --loglevel=error >/dev/null || echo "test.sh: npm ci failed: the web view's browser test will be skipped"
+else
+  echo "test.sh: npm not found: the web view's browser test will be skipped"
+fi
 cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPAMOR_WARNINGS_AS_ERRORS=ON
 cmake --build build -j"$jobs"
 ctest --test-dir build --output-on-failure -j"$jobs"

@@ -23,6 +23,14 @@
 #include "pamor/lcm/sinks.hpp"
 #include "pamor/runtime/player.hpp"
 #include "pamor/runtime/spsc_queue.hpp"
+#if defined(PAMOR_HAVE_WEB)
+#include <unistd.h>
+
+#include <climits>
+
+#include "pamor/model/model_folder.hpp"
+#include "pamor/web/web_server.hpp"
+#endif
 
 namespace pamor::cli {
 
@@ -60,7 +68,34 @@ void print_primitive(const runtime::PrimitiveTelemetry& t) {
 struct ServeSettings {
   std::string model, url, frame_channel, status_channel, command_channel;
   double duration = 0.0;
+  std::string http_address, http_token;  // http_address empty: no web view
+  std::uint16_t http_port = 0;
 };
+
+#if defined(PAMOR_HAVE_WEB)
+/// Where the web view's page and the G1's URDF are: beside an installed binary
+/// (<prefix>/share/pamor/web, <prefix>/share/pamor/assets/g1/urdf), else in the source tree.
+std::pair<std::string, std::string> web_dirs() {
+  char exe[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    std::string dir(exe, static_cast<std::size_t>(n));
+    dir = dir.substr(0, dir.find_last_of('/'));
+    const std::string share = dir + "/../share/pamor";
+    if (access((share + "/web/index.html").c_str(), R_OK) == 0) return {share + "/web", share + "/assets/g1/urdf"};
+  }
+  return {std::string(PAMOR_SOURCE_DIR) + "/plugins/web/static", std::string(PAMOR_SOURCE_DIR) + "/assets/g1/urdf"};
+}
+
+/// The hello message's extra members: the model, the kernel, the rate and the prompts it knows.
+std::string web_hello(const std::string& model_dir, double rate_hz) {
+  const model::ModelFolder folder = model::ModelFolder::open(model_dir, /*verify_digests=*/false);
+  std::string prompts;
+  for (const model::ModelAction& a : folder.actions) prompts += (prompts.empty() ? "" : ",") + json::quote(a.name);
+  return "{\"model\":" + json::quote(model_dir) + ",\"preset\":" + json::quote(folder.preset) + ",\"kernel\":" +
+         json::quote(kernel_description()) + ",\"rate_hz\":" + json::number(rate_hz) + ",\"prompts\":[" + prompts + "]}";
+}
+#endif
 
 template <class Preset> int run_serve(const Args& args, const ServeSettings& s) {
   namespace ld = lcm_defaults;
@@ -82,6 +117,23 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
   lcm::LcmStatusSink status(publisher, s.model, s.status_channel, kernel_description());
   TelemetryQueue printed;
   lcm::LcmCommandReceiver receiver(subscriber, player->open_port(), s.command_channel);
+  runtime::FrameSink* frame_sinks[2] = {&frames, nullptr};
+  runtime::StatusSink* status_sinks[3] = {&status, &printed, nullptr};
+  std::size_t n_frame_sinks = 1, n_status_sinks = 2;
+#if defined(PAMOR_HAVE_WEB)
+  std::unique_ptr<web::WebServer> web_view;
+  if (!s.http_address.empty()) {
+    web::WebOptions wo;
+    wo.address = s.http_address;
+    wo.port = s.http_port;
+    wo.token = s.http_token;
+    std::tie(wo.static_dir, wo.robot_dir) = web_dirs();
+    wo.hello_json = web_hello(s.model, opt.rate_hz);
+    web_view = std::make_unique<web::WebServer>(wo, player->open_port());
+    frame_sinks[n_frame_sinks++] = web_view.get();
+    status_sinks[n_status_sinks++] = web_view.get();
+  }
+#endif
 
   struct sigaction sa {};
   sa.sa_handler = on_stop_signal;
@@ -92,18 +144,22 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
   std::printf("serving %s at %s Hz on %s: frames %s, status %s, commands %s\n", s.model.c_str(), number_text(opt.rate_hz).c_str(),
               s.url.c_str(), s.frame_channel.c_str(), s.status_channel.c_str(), s.command_channel.c_str());
   std::printf("kernel %s\n", kernel_description().c_str());
+#if defined(PAMOR_HAVE_WEB)
+  if (web_view) {
+    web_view->start();
+    std::printf("web view %s\n", web_view->url().c_str());
+  }
+#endif
   std::fflush(stdout);
   receiver.start();
   player->start();
 
-  runtime::FrameSink* const frame_sinks[] = {&frames};
-  runtime::StatusSink* const status_sinks[] = {&status, &printed};
   std::atomic<bool> loop_done{false};
   std::uint64_t emitted = 0;
   std::exception_ptr failure;
   std::thread control([&] {
     try {
-      emitted = runtime::run_control_loop(*player, frame_sinks, 1, status_sinks, 2, g_stop, s.duration);
+      emitted = runtime::run_control_loop(*player, frame_sinks, n_frame_sinks, status_sinks, n_status_sinks, g_stop, s.duration);
     } catch (...) {
       failure = std::current_exception();
     }
@@ -117,6 +173,16 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
   control.join();
   while (printed.pop(t)) print_primitive(t);
   receiver.stop();
+#if defined(PAMOR_HAVE_WEB)
+  if (web_view) {
+    web_view->stop();
+    const web::WebCounters c = web_view->counters();
+    std::printf("web view: %llu HTTP requests (%llu refused), %llu viewers, %llu messages: %llu commands, %llu refused, %llu closed oversized\n",
+                (unsigned long long)c.http_requests, (unsigned long long)c.http_refused, (unsigned long long)c.connections,
+                (unsigned long long)c.messages, (unsigned long long)c.commands, (unsigned long long)c.refused_messages,
+                (unsigned long long)c.closed_oversized);
+  }
+#endif
   // The control thread has ended: this thread may now query the player and publish the last status.
   const runtime::PlayerStatus last = player->status();
   status.on_status(last);
@@ -156,6 +222,25 @@ int cmd_serve(int argc, char** argv) {
   for (const std::string* c : {&s.frame_channel, &s.status_channel, &s.command_channel})
     if (c->empty()) throw UsageError("a channel name must not be empty");
   s.duration = args.get_double("--duration", 0.0, Range::closed(0.0, ld::kMaxDuration));
+  if (args.has("--http")) {
+#if defined(PAMOR_HAVE_WEB)
+    const std::string spec = args.str("--http");
+    const std::size_t colon = spec.rfind(':');
+    s.http_address = colon == std::string::npos ? "127.0.0.1" : spec.substr(0, colon);
+    if (s.http_address.size() > 2 && s.http_address.front() == '[' && s.http_address.back() == ']')
+      s.http_address = s.http_address.substr(1, s.http_address.size() - 2);
+    const std::string port = colon == std::string::npos ? spec : spec.substr(colon + 1);
+    char* end = nullptr;
+    const long p = std::strtol(port.c_str(), &end, 10);
+    if (port.empty() || *end != '\0' || p < 1 || p > 65535) throw UsageError("--http: the port must be 1..65535, got '" + port + "'");
+    s.http_port = static_cast<std::uint16_t>(p);
+    s.http_token = args.str("--http-token", "");
+#else
+    throw Error("--http needs the web plugin, which this pamor was built without (apt-get install libboost-dev, rebuild)");
+#endif
+  } else if (args.has("--http-token")) {
+    throw UsageError("--http-token without --http");
+  }
   // The argument checks of the model-independent options, before the model is read.
   args.get_double("--rate", ld::kRate, Range::closed(ld::kMinRate, ld::kMaxRate));
   args.get_double("--valence", 0.0, Range::closed(-1.0, 1.0));

@@ -352,8 +352,9 @@ inline std::vector<CommandSpec> make_table() {
 
   t.push_back({"serve",
                "pamor serve --model DIR --transport lcm --prompt P [--valence V] [--arousal A] [--lcm-url URL] [--rate HZ] "
-               "[--seed N] [--threads N] [--duration S] [--frame-channel C] [--command-channel C] [--status-channel C]",
-               "generate in real time and stream the frames over LCM, taking commands while it runs (LCM plugin)",
+               "[--seed N] [--threads N] [--duration S] [--frame-channel C] [--command-channel C] [--status-channel C] "
+               "[--http [ADDR:]PORT [--http-token T]]",
+               "generate in real time and stream the frames over LCM (and to a web view), taking commands (LCM plugin)",
                {{"--model", "DIR", "a model folder (weights/pamor-small); checked against its manifest"},
                 {"--transport", "lcm", "how the stream leaves the process (lcm: the only one so far)"},
                 {"--prompt", "P", "the first action in words"},
@@ -369,7 +370,10 @@ inline std::vector<CommandSpec> make_table() {
                 {"--frame-channel", "C", std::string("frames (pamor.frame_t) go here (default ") + ld::kFrameChannel + ")"},
                 {"--command-channel", "C", std::string("commands (pamor.command_t) are read here (default ") + ld::kCommandChannel + ")"},
                 {"--status-channel", "C", std::string("status (pamor.status_t) goes here, per primitive and at exit (default ") +
-                                              ld::kStatusChannel + ")"}},
+                                              ld::kStatusChannel + ")"},
+                {"--http", "[ADDR:]PORT", "also serve the live web view (web plugin) at http://ADDR:PORT/ (ADDR default\n"
+                                          "127.0.0.1; any other address needs --http-token). See docs/web.md"},
+                {"--http-token", "T", "the access token every web request must carry (?token=T): letters, digits, '-', '_'"}},
                "  Prints one line per primitive: its index, generation time, the commanded and measured\n"
                "  valence/arousal and the deadline misses so far. SIGINT or SIGTERM ends the stream: a final\n"
                "  status is published and it exits 0. Bad command messages are dropped and named on stderr.\n"
