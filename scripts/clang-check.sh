@@ -14,7 +14,7 @@ if ! command -v clang++ >/dev/null; then
 fi
 cmake -S . -B build-clang -G Ninja -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_COMPILER=clang++ -DPAMOR_WARNINGS_AS_ERRORS=ON \
   -DPAMOR_TEST_TOPICS=nn -DPAMOR_BUILD_TOOLS=OFF -DPAMOR_BUILD_PRESETS=OFF -DPAMOR_BUILD_BENCHMARKS=OFF \
-  -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_WITH_DDS=OFF >/dev/null
+  -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_WITH_DDS=OFF -DPAMOR_WITH_WEB=OFF >/dev/null
 cmake --build build-clang -j"$(nproc)"
 ctest --test-dir build-clang --output-on-failure -j"$(nproc)"
 echo "clang-check: $(clang++ --version | head -1): the neural-core tests and the examples pass"

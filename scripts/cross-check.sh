@@ -18,7 +18,7 @@ if [ ${#need[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive "${SUDO[@]}" apt-get install -y -qq --no-install-recommends "${need[@]}" >/dev/null
 fi
 cmake -S . -B build-arm -G Ninja -DCMAKE_TOOLCHAIN_FILE=cmake/aarch64-toolchain.cmake -DPAMOR_STATIC=ON -DPAMOR_TOOL_PRESETS="small;tiny" -DPAMOR_BUILD_PRESETS=OFF \
-  -DPAMOR_WARNINGS_AS_ERRORS=ON -DPAMOR_BUILD_TESTS=ON -DPAMOR_TEST_TOPICS=nn -DPAMOR_BUILD_BENCHMARKS=OFF -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_WITH_DDS=OFF >/dev/null
+  -DPAMOR_WARNINGS_AS_ERRORS=ON -DPAMOR_BUILD_TESTS=ON -DPAMOR_TEST_TOPICS=nn -DPAMOR_BUILD_BENCHMARKS=OFF -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_WITH_DDS=OFF -DPAMOR_WITH_WEB=OFF >/dev/null
 cmake --build build-arm -j"$(nproc)"
 ctest --test-dir build-arm --output-on-failure
 

@@ -16,7 +16,7 @@ fi
 cmake -S . -B build-dispatch -G Ninja -DCMAKE_BUILD_TYPE=Release -DPAMOR_WARNINGS_AS_ERRORS=ON \
   -DPAMOR_CPU_DISPATCH=ON -DPAMOR_NATIVE=OFF -DPAMOR_CPU_VARIANTS="x86-64;avx2;avx2-vnni;avx512-bf16" -DPAMOR_TOOL_PRESETS=small \
   -DPAMOR_TEST_TOPICS=dispatch -DPAMOR_BUILD_PRESETS=OFF -DPAMOR_BUILD_EXAMPLES=OFF -DPAMOR_BUILD_BENCHMARKS=OFF \
-  -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_WITH_DDS=OFF >/dev/null
+  -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_WITH_DDS=OFF -DPAMOR_WITH_WEB=OFF >/dev/null
 cmake --build build-dispatch -j"$(nproc)"
 ctest --test-dir build-dispatch --output-on-failure -V  # -V: every check's line
 echo "dispatch-check: one x86-64 pamor, its variants chosen at start-up, checked natively and under qemu"
