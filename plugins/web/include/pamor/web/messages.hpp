@@ -15,6 +15,7 @@
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <utility>
 
 #include "pamor/io/json.hpp"
 #include "pamor/robot/g1_model.hpp"
@@ -45,6 +46,16 @@ inline const char* state_name(runtime::StreamState s) {
     case runtime::StreamState::stopped: return "stopped";
   }
   return "unknown";
+}
+/// ,"valence":v,"arousal":a,"valence_measured":vm,"arousal_measured":am
+inline void put_affect(std::string& o, float v, float a, float vm, float am) {
+  const std::pair<const char*, float> members[] = {{"valence", v}, {"arousal", a}, {"valence_measured", vm}, {"arousal_measured", am}};
+  for (const auto& [key, x] : members) {
+    o += ",\"";
+    o += key;
+    o += "\":";
+    put(o, x);
+  }
 }
 }  // namespace detail
 
@@ -96,14 +107,8 @@ inline std::string frame_json(const FrameSnapshot& f) {
     if (i) o += ',';
     detail::put(o, double(f.q[i]));
   }
-  o += "],\"valence\":";
-  detail::put(o, f.valence);
-  o += ",\"arousal\":";
-  detail::put(o, f.arousal);
-  o += ",\"valence_measured\":";
-  detail::put(o, f.valence_measured);
-  o += ",\"arousal_measured\":";
-  detail::put(o, f.arousal_measured);
+  o += "]";
+  detail::put_affect(o, f.valence, f.arousal, f.valence_measured, f.arousal_measured);
   o += ",\"commands\":" + std::to_string(f.commands) + "}";
   return o;
 }
@@ -113,14 +118,7 @@ inline std::string primitive_json(const runtime::PrimitiveTelemetry& t) {
   detail::put(o, t.generation_ms);
   o += ",\"deadline_ms\":";
   detail::put(o, kDeadlineMs);
-  o += ",\"valence\":";
-  detail::put(o, t.valence);
-  o += ",\"arousal\":";
-  detail::put(o, t.arousal);
-  o += ",\"valence_measured\":";
-  detail::put(o, t.valence_measured);
-  o += ",\"arousal_measured\":";
-  detail::put(o, t.arousal_measured);
+  detail::put_affect(o, t.valence, t.arousal, t.valence_measured, t.arousal_measured);
   o += ",\"clamped_joints\":" + std::to_string(t.clamped_joints) + ",\"deadline_misses\":" + std::to_string(t.deadline_misses) +
        ",\"commands\":" + std::to_string(t.commands) + "}";
   return o;
