@@ -13,10 +13,11 @@ if(TARGET pamor)
   add_dependencies(test_cli_no_mujoco pamor)
 endif()
 
-# The user study's scorer: its arithmetic on hand-made answers, and `pamor study score` end to end.
+# The user study: the stimulus plan and the scorer's arithmetic on hand-made answers, and
+# `pamor study make / score` end to end.
 if(TARGET pamor)
   pamor_add_test(test_study test_study.cpp)
-  target_compile_definitions(test_study PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>")
+  target_compile_definitions(test_study PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>" PAMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(test_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
   add_dependencies(test_study pamor)
 endif()

@@ -10,7 +10,9 @@
 #include <vector>
 
 #include "../../tools/pamor/study_score.hpp"
+#include "../../tools/pamor/study_stimuli.hpp"
 #include "../support/cli_runner.hpp"
+#include "pamor/motion/motion_csv.hpp"
 #include "pamor/io/json.hpp"
 #include "test_util.hpp"
 
@@ -228,6 +230,105 @@ TEST(StudyCommand, BadAnswersWriteNothing) {
   EXPECT_NE(pamor::test::run_cli(PAMOR_EXE, "study score " + dir.file("none.json") + " --out " + dir.file("out")).status, 0);
   EXPECT_EQ(pamor::test::run_cli(PAMOR_EXE, "study frobnicate --out " + dir.file("out")).status, 2);
   EXPECT_FALSE(exists(dir.file("out/scores.json")));
+}
+
+TEST(StudyStimuli, EveryActionTimesEveryEmotionPlusANeutral) {
+  const std::vector<study::Stimulus> s = study::plan_stimuli({"wave both hands", "Walk, forward!"}, 0.8, 10);
+  ASSERT_EQ(s.size(), 18u);
+  EXPECT_EQ(s[0].id, "wave-both-hands-happy");
+  EXPECT_EQ(s[8].id, "wave-both-hands-neutral");
+  EXPECT_EQ(s[8].emotion, -1);
+  EXPECT_EQ(s[9].id, "walk-forward-happy");
+  EXPECT_EQ(s[9].action, "Walk, forward!");  // the prompt as given; the slug only names files
+  for (const study::Stimulus& x : s) {
+    EXPECT_EQ(x.seed, x.action == "wave both hands" ? 10u : 11u);  // one seed per action
+    if (x.emotion < 0) {
+      EXPECT_EQ(x.valence, 0.0);
+      EXPECT_EQ(x.arousal, 0.0);
+      continue;
+    }
+    EXPECT_NEAR(std::hypot(x.valence, x.arousal), 0.8, 1e-12);
+    EXPECT_NEAR(std::atan2(x.arousal, x.valence) * 180 / M_PI, study::kWedgeCentreDeg[std::size_t(x.emotion)] - (x.emotion >= 4 ? 360 : 0), 1e-9);
+  }
+  // sad: 202.5 degrees, valence and arousal both negative.
+  EXPECT_NEAR(s[4].valence, 0.8 * std::cos(202.5 * M_PI / 180), 1e-12);
+  EXPECT_LT(s[4].arousal, 0);
+  EXPECT_THROW(study::plan_stimuli({}, 0.8, 1), pamor::Error);
+  EXPECT_THROW(study::plan_stimuli({"wave", "Wave"}, 0.8, 1), pamor::Error);  // the same file name
+  EXPECT_THROW(study::plan_stimuli({"!!"}, 0.8, 1), pamor::Error);
+  EXPECT_THROW(study::plan_stimuli({"wave"}, 0.0, 1), pamor::Error);
+}
+
+TEST(StudyStimuli, SetsHoldHalfOfEveryActionAndEmotionsAsEvenlyAsPossible) {
+  // The paper's seven actions: 56 clips, 28 a set.
+  std::vector<std::string> actions;
+  for (int i = 0; i < 7; ++i) actions.push_back("action " + std::to_string(i));
+  std::vector<study::Stimulus> s = study::plan_stimuli(actions, 0.8, 1);
+  study::assign_sets(s);
+  int per_set[2] = {0, 0};
+  int per_action[7][2] = {}, per_emotion[8][2] = {};
+  for (std::size_t k = 0; k < s.size(); ++k) {
+    if (s[k].emotion < 0) {
+      EXPECT_EQ(s[k].set, -1);  // neutral references go with both sets
+      continue;
+    }
+    ASSERT_TRUE(s[k].set == 0 || s[k].set == 1);
+    ++per_set[s[k].set];
+    ++per_action[k / 9][s[k].set];
+    ++per_emotion[s[k].emotion][s[k].set];
+  }
+  EXPECT_EQ(per_set[0], 28);
+  EXPECT_EQ(per_set[1], 28);
+  for (auto& a : per_action) {
+    EXPECT_EQ(a[0], 4);
+    EXPECT_EQ(a[1], 4);
+  }
+  for (auto& e : per_emotion) EXPECT_LE(std::abs(e[0] - e[1]), 1);  // 7 actions: 4 and 3
+}
+
+TEST(StudyCommand, MakesStimuliThatCarryTheirAffect) {
+  TempDir dir;
+  const std::string out = dir.file("stimuli");
+  const pamor::test::CliResult r = pamor::test::run_cli(
+      PAMOR_EXE, "study make --model " + std::string(PAMOR_SOURCE_DIR) + "/weights/pamor-small --actions \"wave both hands, walk forward\" --seconds 2 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out + "/stimuli.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const pamor::json::Value doc = pamor::json::parse(text.str(), "stimuli.json");
+  EXPECT_EQ(doc.at("format").as_string(), "pamor-study-stimuli");
+  const auto& clips = doc.at("clips").as_array();
+  ASSERT_EQ(clips.size(), 16u);
+  ASSERT_EQ(doc.at("neutral").as_array().size(), 2u);
+  EXPECT_EQ(doc.at("sets").as_array()[0].at("clips").as_array().size(), 8u);
+  // Every clip is a 2 s motion CSV at 20 Hz, and the labeller's reading follows the command:
+  // the correlation over the 16 clips of commanded and measured valence, and of arousal.
+  std::vector<double> cv, mv, ca, ma;
+  for (const pamor::json::Value& c : clips) {
+    EXPECT_TRUE(exists(out + "/" + c.at("motion").as_string()));
+    EXPECT_TRUE(exists(out + "/" + c.at("neutral").as_string()));
+    EXPECT_EQ(pamor::read_motion_csv(out + "/" + c.at("motion").as_string(), 20).frames.size(), 40u);
+    cv.push_back(c.at("valence").as_number()), mv.push_back(c.at("measured_valence").as_number());
+    ca.push_back(c.at("arousal").as_number()), ma.push_back(c.at("measured_arousal").as_number());
+  }
+  auto corr = [](const std::vector<double>& x, const std::vector<double>& y) {
+    double mx = 0, my = 0, sxy = 0, sxx = 0, syy = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) mx += x[i] / double(x.size()), my += y[i] / double(y.size());
+    for (std::size_t i = 0; i < x.size(); ++i) sxy += (x[i] - mx) * (y[i] - my), sxx += (x[i] - mx) * (x[i] - mx), syy += (y[i] - my) * (y[i] - my);
+    return sxy / std::sqrt(sxx * syy);
+  };
+  EXPECT_GT(corr(cv, mv), 0.6);
+  EXPECT_GT(corr(ca, ma), 0.6);
+  // A second make into the same folder is refused; an action with words the model does not know
+  // is refused and leaves no folder behind.
+  EXPECT_NE(pamor::test::run_cli(PAMOR_EXE, "study make --model " + std::string(PAMOR_SOURCE_DIR) +
+                                                "/weights/pamor-small --actions walk --out " + out).status, 0);
+  const pamor::test::CliResult bad = pamor::test::run_cli(
+      PAMOR_EXE, "study make --model " + std::string(PAMOR_SOURCE_DIR) + "/weights/pamor-small --actions \"juggle flaming torches\" --out " + dir.file("bad"));
+  EXPECT_NE(bad.status, 0);
+  EXPECT_NE(bad.output.find("not in the model's vocabulary"), std::string::npos) << bad.output;
+  EXPECT_FALSE(exists(dir.file("bad")));
+  EXPECT_FALSE(exists(dir.file("bad.partial")));
 }
 
 }  // namespace

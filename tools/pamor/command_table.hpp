@@ -307,11 +307,23 @@ inline std::vector<CommandSpec> make_table() {
                                        std::to_string(retarget_defaults::kThreads) + ")"}},
                retarget_checks()});
 
-  t.push_back({"study", "pamor study score ANSWERS.json... --out DIR",
-               "score a user study's answers: Top-1, Top-3, weighted kappa, naturalness (docs/study.md)",
-               {{"--out", "DIR", "writes DIR/scores.json, DIR/scores.md and DIR/confusion-<method>.svg (created if\n"
-                                 "missing; each file written whole or not at all)"}},
-               "  ANSWERS.json: one rater's answers each (format pamor-study-answers, docs/study.md). Scores per\n"
+  t.push_back({"study",
+               "pamor study make --model DIR --actions A,B,... --out DIR [--seconds S] [--seed N] [--radius R] [--threads N] | "
+               "pamor study score ANSWERS.json... --out DIR",
+               "the user study: make its stimuli, score its answers (Top-1, Top-3, weighted kappa, naturalness; docs/study.md)",
+               {{"--out", "DIR", "make: the new stimuli folder (stimuli.json, clips/*.csv; must not exist yet, written whole or\n"
+                                 "not at all); score: DIR/scores.json, DIR/scores.md, DIR/confusion-<method>.svg (created\n"
+                                 "if missing; each file written whole or not at all)"},
+                {"--model", "DIR", "make: the model folder that generates the clips"},
+                {"--actions", "A,B,...", "make: the actions (prompts in the model's vocabulary), comma-separated"},
+                {"--seconds", "S", "make: each clip's length, in [0.8, 60] (default " + num(4.0) + ")"},
+                {"--seed", "N", "make: the first action's seed; action i uses N + i for all its clips (default 1)"},
+                {"--radius", "R", "make: where on the circle the emotions are commanded, in (0, 1] (default " + num(0.8) + ")"},
+                {"--threads", "N", "make: threads for the networks, 1.." + threads_max + " (default 1)"}},
+               "  make: every action x Russell's eight emotions (happy, excited, tense, distressed, sad, bored,\n"
+               "  relaxed, content: one per 45-degree wedge) plus a neutral reference per action, as 20 Hz motion\n"
+               "  CSVs, split into two balanced sets (stimuli.json).\n"
+               "  score: ANSWERS.json holds one rater's answers each (format pamor-study-answers). Scores per\n"
                "  method, per method and commanded emotion, and per rater and method; Top-1 and Top-3 with 95 %\n"
                "  Wilson intervals (chance 1/8 and 3/8), kappa weighted by squared steps around the circumplex.\n"});
 
