@@ -16,6 +16,16 @@
 #include "model_preset.hpp"
 #include "study_score.hpp"
 #include "study_stimuli.hpp"
+#if defined(PAMOR_HAVE_WEB)
+#include <unistd.h>
+
+#include <atomic>
+#include <climits>
+#include <csignal>
+#include <thread>
+
+#include "pamor/web/web_server.hpp"
+#endif
 
 namespace pamor::cli {
 namespace {
@@ -218,9 +228,11 @@ template <class Preset> int run_study_make(const Args& args, const std::vector<s
   doc.emplace_back("fps", json::Value::from_number(kFeatureFps));
   doc.emplace_back("seconds", json::Value::from_number(double(generate_detail::primitives_for(seconds)) * generate_detail::kPrimitiveSeconds));
   doc.emplace_back("radius", json::Value::from_number(std::hypot(stimuli.front().valence, stimuli.front().arousal)));
-  json::Value::Array names;
+  json::Value::Array names, joints;
   for (const char* n : study::kEmotionNames) names.push_back(json::Value::from_string(n));
   doc.emplace_back("emotions", json::Value::from_array(std::move(names)));
+  for (const g1::JointSpec& j : g1::kJoints) joints.push_back(json::Value::from_string(j.name));
+  doc.emplace_back("joints", json::Value::from_array(std::move(joints)));  // the order of a motion CSV's angles
   doc.emplace_back("clips", json::Value::from_array(std::move(clips)));
   doc.emplace_back("neutral", json::Value::from_array(std::move(neutrals)));
   doc.emplace_back("sets", json::Value::from_array(std::move(sets)));
@@ -248,18 +260,106 @@ int study_make(const Args& args) {
   return with_model_preset(model_dir, [&](auto preset) { return run_study_make<decltype(preset)>(args, stimuli, seconds, out); });
 }
 
+#if defined(PAMOR_HAVE_WEB)
+std::atomic<bool> g_study_stop{false};
+extern "C" void on_study_signal(int) { g_study_stop.store(true, std::memory_order_relaxed); }
+
+/// The study page's folder and the G1's URDF: installed (<prefix>/share/pamor) or the source tree.
+std::pair<std::string, std::string> study_web_dirs() {
+  char exe[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
+  if (n > 0) {
+    std::string dir(exe, static_cast<std::size_t>(n));
+    dir = dir.substr(0, dir.find_last_of('/'));
+    const std::string share = dir + "/../share/pamor";
+    if (access((share + "/web/study.html").c_str(), R_OK) == 0) return {share + "/web", share + "/assets/g1/urdf"};
+  }
+  return {std::string(PAMOR_SOURCE_DIR) + "/plugins/web/static", std::string(PAMOR_SOURCE_DIR) + "/assets/g1/urdf"};
+}
+
+/// Checks one rater's answers against the stimuli they were shown and saves them as
+/// DIR/answers/<rater>.json (never over an earlier file); the reply names the file.
+std::string save_answers(const std::string& body, const std::string& dir, const json::Value& stimuli) {
+  const std::vector<study::Trial> trials = study::parse_answers(body, "answers");
+  const std::string rater = trials.front().rater;
+  for (unsigned char c : rater)
+    if (!(std::isalnum(c) || c == '-' || c == '_')) throw Error("answers: the rater code may hold only letters, digits, '-' and '_'");
+  for (const study::Trial& t : trials) {
+    const json::Value* clip = nullptr;
+    for (const json::Value& c : stimuli.at("clips").as_array())
+      if (c.at("id").as_string() == t.clip) clip = &c;
+    if (!clip) throw Error("answers: clip \"" + t.clip + "\" is not one of these stimuli");
+    if (clip->at("emotion").as_string() != study::kEmotionNames[std::size_t(t.emotion)] || clip->at("method").as_string() != t.method)
+      throw Error("answers: clip \"" + t.clip + "\": its emotion or method is not the stimuli's");
+  }
+  const std::string path = dir + "/answers/" + rater + ".json";
+  std::error_code ec;
+  std::filesystem::create_directories(dir + "/answers", ec);
+  if (std::filesystem::exists(path, ec)) throw Error("answers: rater " + rater + " has answers saved already");
+  write_file(path, body);
+  return "{\"saved\":" + json::quote("answers/" + rater + ".json") + ",\"trials\":" + std::to_string(trials.size()) + "}";
+}
+
+int study_serve(const Args& args) {
+  const std::string dir = args.str("--stimuli");
+  const json::Value stimuli = json::parse(read_answers(dir + "/stimuli.json"), dir + "/stimuli.json");
+  if (!stimuli.is_object() || !stimuli.find("format") || stimuli.at("format").as_string() != study::kStimuliFormat)
+    throw Error(dir + "/stimuli.json: not a stimuli file (pamor study make writes them)");
+  web::WebOptions wo;
+  const std::string spec = args.str("--http");
+  const std::size_t colon = spec.rfind(':');
+  wo.address = colon == std::string::npos ? "127.0.0.1" : spec.substr(0, colon);
+  const std::string port = colon == std::string::npos ? spec : spec.substr(colon + 1);
+  char* end = nullptr;
+  const long p = std::strtol(port.c_str(), &end, 10);
+  if (port.empty() || *end != '\0' || p < 1 || p > 65535) throw UsageError("--http: the port must be 1..65535, got '" + port + "'");
+  wo.port = static_cast<std::uint16_t>(p);
+  wo.token = args.str("--http-token", "");
+  std::tie(wo.static_dir, wo.robot_dir) = study_web_dirs();
+  wo.index = "study.html";
+  wo.extra_files.emplace_back("/stimuli.json", dir + "/stimuli.json");
+  for (const char* list : {"clips", "neutral"})
+    for (const json::Value& c : stimuli.at(list).as_array()) wo.extra_files.emplace_back("/" + c.at("motion").as_string(), dir + "/" + c.at("motion").as_string());
+  wo.on_post = [&](const std::string& body) { return save_answers(body, dir, stimuli); };
+  web::WebServer server(wo, runtime::CommandPort{});
+  struct sigaction sa {};
+  sa.sa_handler = on_study_signal;
+  sigemptyset(&sa.sa_mask);
+  sigaction(SIGINT, &sa, nullptr);
+  sigaction(SIGTERM, &sa, nullptr);
+  server.start();
+  std::printf("study page %s (answers are saved in %s/answers/)\n", server.url().c_str(), dir.c_str());
+  std::fflush(stdout);
+  const double duration = args.get_double("--duration", 0.0, Range::closed(0.0, 7 * 24 * 3600.0));
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!g_study_stop.load() && (duration == 0.0 || std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() < duration))
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  server.stop();
+  const web::WebCounters c = server.counters();
+  std::printf("study page: %llu HTTP requests (%llu refused)\n", (unsigned long long)c.http_requests, (unsigned long long)c.http_refused);
+  return 0;
+}
+#endif
+
 }  // namespace
 
 int cmd_study(int argc, char** argv) {
   const Args args(argc, argv, command_spec("study"));
   const std::vector<std::string>& pos = args.positional();
+  if (!pos.empty() && pos[0] == "serve") {
+#if defined(PAMOR_HAVE_WEB)
+    return study_serve(args);
+#else
+    throw Error("study serve needs the web plugin, which this pamor was built without (apt-get install libboost-dev, rebuild)");
+#endif
+  }
   if (!pos.empty() && pos[0] == "make") {
     if (pos.size() > 1) throw UsageError("study make: unexpected argument " + pos[1]);
     return study_make(args);
   }
   if (pos.empty() || pos[0] != "score") throw UsageError("expected 'pamor study make ...' or 'pamor study score ANSWERS.json... --out DIR'");
   if (pos.size() < 2) throw UsageError("study score: no answers files given");
-  for (const char* o : {"--model", "--actions", "--seconds", "--seed", "--radius", "--threads"})
+  for (const char* o : {"--model", "--actions", "--seconds", "--seed", "--radius", "--threads", "--stimuli", "--http", "--http-token", "--duration"})
     if (args.has(o)) throw UsageError(std::string("study score: ") + o + " is an option of study make");
   const std::string out = args.str("--out");
 

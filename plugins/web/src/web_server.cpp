@@ -126,7 +126,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   WsSession(tcp::socket&& socket, WebServer::Impl& server)
       : ws_(std::move(socket)), server_(server), tokens_(server.opt.max_commands_per_second), last_(std::chrono::steady_clock::now()) {}
 
-  void run(http::request<http::empty_body> req) {
+  void run(http::request<http::string_body> req) {
     ws_.set_option(websocket::stream_base::timeout::suggested(beast::role_type::server));
     // Messages up to the hard cap are read whole, so one over max_message_bytes can be answered
     // with a clean close (1009) once it is consumed; closing with unread bytes would reset the TCP
@@ -232,7 +232,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   void read() {
     parser_.emplace();
     parser_->header_limit(kHeaderLimit);
-    parser_->body_limit(0);  // GET only: a request with a body is refused
+    parser_->body_limit(server_.opt.on_post ? server_.opt.max_post_bytes : 0);  // no handler: a body is refused
     stream_.expires_after(kIdleTimeout);
     http::async_read(stream_, buffer_, *parser_, [self = shared_from_this()](beast::error_code ec, std::size_t) { self->on_read(ec); });
   }
@@ -246,7 +246,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       return;
     }
     server_.http_requests.fetch_add(1, std::memory_order_relaxed);
-    http::request<http::empty_body> req = parser_->release();
+    http::request<http::string_body> req = parser_->release();
     const std::string target(req.target());
     const std::string path = target.substr(0, target.find('?'));
     if (!server_.token_ok(target)) return refuse(req, http::status::forbidden, "a valid ?token= is required\n");
@@ -258,6 +258,7 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
       ws->run(std::move(req));
       return;
     }
+    if (req.method() == http::verb::post && server_.opt.on_post && path == server_.opt.post_path) return post(req);
     if (req.method() != http::verb::get && req.method() != http::verb::head)
       return refuse(req, http::status::method_not_allowed, "only GET and HEAD\n");
     const auto it = server_.files.find(path);
@@ -277,12 +278,27 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
     write(res);
   }
 
-  void refuse(const http::request<http::empty_body>& req, http::status status, const char* text) {
+  void refuse(const http::request<http::string_body>& req, http::status status, const std::string& text) {
     server_.http_refused.fetch_add(1, std::memory_order_relaxed);
     auto res = std::make_shared<http::response<http::string_body>>(status, req.version());
     res->set(http::field::content_type, "text/plain; charset=utf-8");
     res->keep_alive(false);
     res->body() = text;
+    res->prepare_payload();
+    write(res);
+  }
+
+  void post(const http::request<http::string_body>& req) {
+    std::string reply;
+    try {
+      reply = server_.opt.on_post(req.body());
+    } catch (const std::exception& e) {
+      return refuse(req, http::status::bad_request, std::string(e.what()) + "\n");
+    }
+    auto res = std::make_shared<http::response<http::string_body>>(http::status::ok, req.version());
+    res->set(http::field::content_type, "application/json");
+    res->keep_alive(req.keep_alive());
+    res->body() = std::move(reply);
     res->prepare_payload();
     write(res);
   }
@@ -311,19 +327,24 @@ class HttpSession : public std::enable_shared_from_this<HttpSession> {
   beast::tcp_stream stream_;
   WebServer::Impl& server_;
   beast::flat_buffer buffer_;
-  std::optional<http::request_parser<http::empty_body>> parser_;
+  std::optional<http::request_parser<http::string_body>> parser_;
 };
 
 void WebServer::Impl::list_files() {
   namespace fs = std::filesystem;
   auto add = [&](const std::string& url, const fs::path& file) {
     std::error_code ec;
-    if (!fs::is_regular_file(file, ec)) throw Error("web view: missing file " + file.string());
+    if (!fs::is_regular_file(file, ec)) throw Error("web view: missing file " + file.string() + " (plugins/web/ui/build.sh makes the page's)");
     files[url] = {file.string(), content_type_of(file.filename().string())};
   };
   const fs::path web(opt.static_dir), robot(opt.robot_dir);
-  add("/", web / "index.html");
-  for (const char* f : {"index.html", "pamor-view.js", "style.css", "uplot.css", "LICENSES-js.txt"}) add(std::string("/") + f, web / f);
+  add("/", web / opt.index);
+  for (const char* f : {"index.html", "pamor-view.js", "style.css", "uplot.css", "LICENSES-js.txt", "study.html", "pamor-study.js"})
+    add(std::string("/") + f, web / f);
+  for (const auto& [url, file] : opt.extra_files) {
+    if (url.empty() || url[0] != '/' || url.find("..") != std::string::npos) throw Error("web view: bad request path '" + url + "'");
+    add(url, file);
+  }
   std::error_code ec;
   for (const fs::directory_entry& e : fs::directory_iterator(robot, ec))
     if (e.is_regular_file() && e.path().extension() == ".urdf" && safe_name(e.path().filename().string()))

@@ -3,9 +3,8 @@
 // It talks to `pamor serve --http` over one WebSocket (/ws); messages are in plugins/web's
 // include/pamor/web/messages.hpp and command_json.hpp.
 import * as THREE from 'three';
-import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
-import URDFLoader from 'urdf-loader';
 import uPlot from 'uplot';
+import { applyPose, loadG1, makeView, parseMotionCsv, withToken } from './robot.js';
 
 // Russell's eight emotions, one per 45-degree wedge, at the wedge centres (degrees from +valence
 // towards +arousal): the same table as tools/pamor/study_score.hpp.
@@ -17,8 +16,6 @@ const EMOTION_RADIUS = 0.8;  // where a click on an emotion's label commands it
 const COMMANDS_PER_SECOND = 10;  // while dragging (the server allows 20)
 const PLOT_PRIMITIVES = 150;
 
-const token = new URLSearchParams(location.search).get('token');
-const withToken = (path) => (token ? `${path}${path.includes('?') ? '&' : '?'}token=${encodeURIComponent(token)}` : path);
 
 // What the page knows, readable by tests and the console.
 const state = {
@@ -31,61 +28,21 @@ window.pamorView = { state, command: (c) => send(c), emotionPoint };
 const $ = (id) => document.getElementById(id);
 
 // --- 3D view -----------------------------------------------------------------------------------
-const viewEl = $('view');
-const renderer = new THREE.WebGLRenderer({ antialias: true, preserveDrawingBuffer: true });
-renderer.setPixelRatio(window.devicePixelRatio);
-viewEl.appendChild(renderer.domElement);
-const scene = new THREE.Scene();
-scene.background = new THREE.Color(0xf2f3f5);
-const camera = new THREE.PerspectiveCamera(40, 1, 0.05, 100);
-camera.position.set(2.6, 1.6, 2.6);
-const controls = new OrbitControls(camera, renderer.domElement);
-controls.target.set(0, 0.8, 0);
-controls.update();
-scene.add(new THREE.HemisphereLight(0xffffff, 0x667788, 2.2));
-const sun = new THREE.DirectionalLight(0xffffff, 1.6);
-sun.position.set(3, 6, 2);
-scene.add(sun);
-scene.add(new THREE.GridHelper(10, 20, 0x888888, 0xcccccc));
-// The robot's world is z-up (ROS); three.js is y-up.
-const world = new THREE.Group();
-world.rotation.x = -Math.PI / 2;
-scene.add(world);
+const view = makeView($('view'));
 let robot = null;
 const trail = { points: [], max: 400 };
 const trailGeometry = new THREE.BufferGeometry();
 const trailLine = new THREE.Line(trailGeometry, new THREE.LineBasicMaterial({ color: 0x1f77b4 }));
-world.add(trailLine);
-
-function resize() {
-  const w = viewEl.clientWidth, h = viewEl.clientHeight;
-  renderer.setSize(w, h, false);
-  camera.aspect = w / Math.max(h, 1);
-  camera.updateProjectionMatrix();
-}
-window.addEventListener('resize', resize);
-resize();
-
-const loader = new URDFLoader();
-loader.packages = '';
-// Every request (the URDF and its meshes) carries the token, when there is one.
-loader.manager.setURLModifier((url) => (url.startsWith('data:') || url.startsWith('blob:') ? url : withToken(url)));
-loader.load('robot/g1_29dof_rev_1_0.urdf', (r) => {
+view.world.add(trailLine);
+loadG1(view.world).then((r) => {
   robot = r;
-  robot.traverse((o) => {
-    if (o.isMesh) o.material = new THREE.MeshStandardMaterial({ color: 0xb8bcc4, metalness: 0.2, roughness: 0.6 });
-  });
-  world.add(robot);
   state.robotLoaded = true;
   if (state.lastFrame) pose(state.lastFrame);
-}, undefined, (e) => error(`robot model: ${e}`));
+}, (e) => error(`robot model: ${e}`));
 
 function pose(f) {
-  if (!robot) return;
-  robot.position.set(f.root[0], f.root[1], f.root[2]);
-  robot.quaternion.set(f.quat[0], f.quat[1], f.quat[2], f.quat[3]);
-  const joints = state.hello ? state.hello.joints : null;
-  if (joints) for (let i = 0; i < joints.length; ++i) if (robot.joints[joints[i]]) robot.joints[joints[i]].setJointValue(f.q[i]);
+  if (!robot || !state.hello) return;
+  applyPose(robot, state.hello.joints, f);
   if ($('trail').checked) {
     trail.points.push(new THREE.Vector3(f.root[0], f.root[1], 0.002));
     if (trail.points.length > trail.max) trail.points.shift();
@@ -93,12 +50,6 @@ function pose(f) {
   }
   trailLine.visible = $('trail').checked;
 }
-
-function animate() {
-  requestAnimationFrame(animate);
-  renderer.render(scene, camera);
-}
-animate();
 
 // --- the valence-arousal pad -------------------------------------------------------------------
 const pad = $('pad');
@@ -259,18 +210,6 @@ function connect() {
 connect();
 
 // --- motion CSVs, dropped onto the page --------------------------------------------------------
-// 36 numbers a row, no header: root x y z, quaternion x y z w, 29 joint angles (docs/design.md).
-function parseMotionCsv(text) {
-  const rows = [];
-  for (const [i, line] of text.split(/\r?\n/).entries()) {
-    if (!line.trim()) continue;
-    const v = line.split(',').map(Number);
-    if (v.length !== 36 || v.some((x) => !Number.isFinite(x))) throw new Error(`line ${i + 1}: expected 36 numbers`);
-    rows.push({ root: v.slice(0, 3), quat: v.slice(3, 7), q: v.slice(7) });
-  }
-  if (!rows.length) throw new Error('no frames');
-  return rows;
-}
 let filePlay = null;
 function showFileFrame(k) {
   const f = state.file;

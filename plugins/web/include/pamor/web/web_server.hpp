@@ -23,8 +23,10 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "pamor/runtime/command_port.hpp"
@@ -43,6 +45,16 @@ struct WebOptions {
   std::size_t max_message_bytes = 4096;
   double max_commands_per_second = 20.0;
   std::size_t max_clients = 8;
+  /// Served besides the page's own files: {request path, file}, e.g. {"/clips/a.csv", "DIR/clips/a.csv"}.
+  std::vector<std::pair<std::string, std::string>> extra_files;
+  /// "/" serves this file of static_dir (the live view's index.html by default).
+  std::string index = "index.html";
+  /// With a handler, POST to post_path (a body of at most max_post_bytes) calls it on the server
+  /// thread: it returns the response body, or throws pamor::Error, whose message is sent back with
+  /// 400. What the user study's page saves its answers through.
+  std::string post_path = "/answers";
+  std::size_t max_post_bytes = 1u << 20;
+  std::function<std::string(const std::string& body)> on_post;
 };
 
 /// Counters, readable from any thread.

@@ -1,0 +1,61 @@
+// The user-study page in real headless Chromium against `pamor study serve`: a scripted rater
+// completes 5 trials (three emotions ranked, naturalness), the page POSTs the answers, and the
+// server has saved them (tests/study_test.sh then scores them with `pamor study score`).
+//
+//   node study_test.mjs URL OUT_DIR UI_DIR
+import { createRequire } from 'node:module';
+
+const [url, outDir, uiDir] = process.argv.slice(2);
+const { chromium } = createRequire(`${uiDir}/package.json`)('playwright-core');
+const failures = [];
+const check = (ok, what) => {
+  console.log(`${ok ? 'ok:  ' : 'FAIL:'} ${what}`);
+  if (!ok) failures.push(what);
+};
+
+const browser = await chromium.launch({
+  executablePath: process.env.PAMOR_CHROMIUM || '/usr/bin/chromium',
+  args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--disable-quic', '--no-first-run',
+    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
+});
+try {
+  const page = await browser.newPage({ viewport: { width: 1200, height: 900 } });
+  const consoleErrors = [];
+  page.on('console', (m) => { if (m.type() === 'error') consoleErrors.push(m.text()); });
+  page.on('pageerror', (e) => consoleErrors.push(String(e)));
+  page.on('crash', () => console.log('FAIL: the page crashed'));
+  await page.goto(`${url}?rater=test01&set=A&limit=5`);
+  // Each trial: the rater's three picks (a different first pick each time) and a naturalness.
+  const picks = [['sad', 'bored', 'tense'], ['happy', 'content', 'excited'], ['tense', 'distressed', 'sad'],
+    ['relaxed', 'content', 'bored'], ['excited', 'happy', 'tense']];
+  for (let k = 0; k < 5; ++k) {
+    await page.waitForFunction((i) => window.pamorStudy.state.index === i && window.pamorStudy.state.ready, k, { timeout: 60000 });
+    check(await page.locator('#next').isDisabled(), `trial ${k + 1}: "next" waits for the answers`);
+    for (const e of picks[k]) await page.click(`#choices button[data-emotion="${e}"]`);
+    await page.click(`input[name=nat][value="${1 + (k % 5)}"]`);
+    if (k === 0) await page.screenshot({ path: `${outDir}/study-page.png` });
+    await page.click('#next');
+  }
+  await page.waitForFunction(() => window.pamorStudy.state.saved || window.pamorStudy.state.errors.length > 0, null, { timeout: 20000 });
+  const st = await page.evaluate(() => window.pamorStudy.state);
+  check(st.saved, `the answers were saved on the server${st.errors.length ? `: ${st.errors.join(' | ')}` : ''}`);
+  check(st.answers.length === 5 && st.answers.every((a, i) => a.ranked[0] === picks[i][0]), 'the page recorded the 5 answers as given');
+  const clips = new Set(st.answers.map((a) => a.clip));
+  check(clips.size === 5, 'five different clips, none shown twice');
+  check(!(await page.content()).includes('"method"'), 'the method is not on the page');
+  // A second save of the same rater is refused by the server, and the page offers the download.
+  const repeated = await page.request.post(`${url}answers`, { data: JSON.stringify({ format: 'pamor-study-answers', version: 1,
+    rater: 'test01', trials: st.answers }) });
+  check(repeated.status() === 400 && (await repeated.text()).includes('has answers saved already'),
+    `a second save for the same rater is refused (${repeated.status()} ${(await repeated.text()).trim()})`);
+  const wrong = await page.request.post(`${url}answers`, { data: JSON.stringify({ format: 'pamor-study-answers', version: 1,
+    rater: 'test02', trials: [{ ...st.answers[0], emotion: st.answers[0].emotion === 'sad' ? 'happy' : 'sad' }] }) });
+  check(wrong.status() === 400 && (await wrong.text()).includes('is not the stimuli'),
+    `answers that contradict the stimuli are refused (${wrong.status()} ${(await wrong.text()).trim()})`);
+  check(await page.locator('#download').isVisible(), 'the answers can also be downloaded');
+  check(consoleErrors.length === 0, `no console error${consoleErrors.length ? `: ${consoleErrors.join(' | ')}` : ''}`);
+} finally {
+  await browser.close();
+}
+console.log(failures.length ? `${failures.length} failure(s)` : 'all passed');
+process.exit(failures.length ? 1 : 0);
