@@ -37,7 +37,7 @@ if(PAMOR_BUILD_TESTS AND PAMOR_BUILD_TOOLS AND TARGET pamor_lcm)
   add_test(NAME web_view_chromium
     COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/view_test.sh $<TARGET_FILE:pamor>
             ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_SOURCE_DIR}/ui ${CMAKE_CURRENT_BINARY_DIR}/view_test)
-  set_tests_properties(web_view_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2 LABELS web)
+  set_tests_properties(web_view_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 LABELS web)
 endif()
 
 if(PAMOR_BUILD_TESTS AND PAMOR_BUILD_TOOLS)
@@ -45,5 +45,5 @@ if(PAMOR_BUILD_TESTS AND PAMOR_BUILD_TOOLS)
   add_test(NAME web_study_chromium
     COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/study_test.sh $<TARGET_FILE:pamor>
             ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_SOURCE_DIR}/ui ${CMAKE_CURRENT_BINARY_DIR}/study_test)
-  set_tests_properties(web_study_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 PROCESSORS 2 LABELS web)
+  set_tests_properties(web_study_chromium PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 PROCESSORS 2 LABELS web)
 endif()

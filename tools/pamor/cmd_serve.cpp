@@ -24,12 +24,9 @@
 #include "pamor/runtime/player.hpp"
 #include "pamor/runtime/spsc_queue.hpp"
 #if defined(PAMOR_HAVE_WEB)
-#include <unistd.h>
-
-#include <climits>
-
 #include "pamor/model/model_folder.hpp"
 #include "pamor/web/web_server.hpp"
+#include "web_options.hpp"
 #endif
 
 namespace pamor::cli {
@@ -73,20 +70,6 @@ struct ServeSettings {
 };
 
 #if defined(PAMOR_HAVE_WEB)
-/// Where the web view's page and the G1's URDF are: beside an installed binary
-/// (<prefix>/share/pamor/web, <prefix>/share/pamor/assets/g1/urdf), else in the source tree.
-std::pair<std::string, std::string> web_dirs() {
-  char exe[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n > 0) {
-    std::string dir(exe, static_cast<std::size_t>(n));
-    dir = dir.substr(0, dir.find_last_of('/'));
-    const std::string share = dir + "/../share/pamor";
-    if (access((share + "/web/index.html").c_str(), R_OK) == 0) return {share + "/web", share + "/assets/g1/urdf"};
-  }
-  return {std::string(PAMOR_SOURCE_DIR) + "/plugins/web/static", std::string(PAMOR_SOURCE_DIR) + "/assets/g1/urdf"};
-}
-
 /// The hello message's extra members: the model, the kernel, the rate and the prompts it knows.
 std::string web_hello(const std::string& model_dir, double rate_hz) {
   const model::ModelFolder folder = model::ModelFolder::open(model_dir, /*verify_digests=*/false);
@@ -127,7 +110,7 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
     wo.address = s.http_address;
     wo.port = s.http_port;
     wo.token = s.http_token;
-    std::tie(wo.static_dir, wo.robot_dir) = web_dirs();
+    std::tie(wo.static_dir, wo.robot_dir) = web_dirs("index.html");
     wo.hello_json = web_hello(s.model, opt.rate_hz);
     web_view = std::make_unique<web::WebServer>(wo, player->open_port());
     frame_sinks[n_frame_sinks++] = web_view.get();
@@ -224,16 +207,9 @@ int cmd_serve(int argc, char** argv) {
   s.duration = args.get_double("--duration", 0.0, Range::closed(0.0, ld::kMaxDuration));
   if (args.has("--http")) {
 #if defined(PAMOR_HAVE_WEB)
-    const std::string spec = args.str("--http");
-    const std::size_t colon = spec.rfind(':');
-    s.http_address = colon == std::string::npos ? "127.0.0.1" : spec.substr(0, colon);
-    if (s.http_address.size() > 2 && s.http_address.front() == '[' && s.http_address.back() == ']')
-      s.http_address = s.http_address.substr(1, s.http_address.size() - 2);
-    const std::string port = colon == std::string::npos ? spec : spec.substr(colon + 1);
-    char* end = nullptr;
-    const long p = std::strtol(port.c_str(), &end, 10);
-    if (port.empty() || *end != '\0' || p < 1 || p > 65535) throw UsageError("--http: the port must be 1..65535, got '" + port + "'");
-    s.http_port = static_cast<std::uint16_t>(p);
+    const HttpSpec h = parse_http_spec(args.str("--http"));
+    s.http_address = h.address;
+    s.http_port = h.port;
     s.http_token = args.str("--http-token", "");
 #else
     throw Error("--http needs the web plugin, which this pamor was built without (apt-get install libboost-dev, rebuild)");

@@ -17,14 +17,12 @@
 #include "study_score.hpp"
 #include "study_stimuli.hpp"
 #if defined(PAMOR_HAVE_WEB)
-#include <unistd.h>
-
 #include <atomic>
-#include <climits>
 #include <csignal>
 #include <thread>
 
 #include "pamor/web/web_server.hpp"
+#include "web_options.hpp"
 #endif
 
 namespace pamor::cli {
@@ -264,19 +262,6 @@ int study_make(const Args& args) {
 std::atomic<bool> g_study_stop{false};
 extern "C" void on_study_signal(int) { g_study_stop.store(true, std::memory_order_relaxed); }
 
-/// The study page's folder and the G1's URDF: installed (<prefix>/share/pamor) or the source tree.
-std::pair<std::string, std::string> study_web_dirs() {
-  char exe[PATH_MAX];
-  const ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-  if (n > 0) {
-    std::string dir(exe, static_cast<std::size_t>(n));
-    dir = dir.substr(0, dir.find_last_of('/'));
-    const std::string share = dir + "/../share/pamor";
-    if (access((share + "/web/study.html").c_str(), R_OK) == 0) return {share + "/web", share + "/assets/g1/urdf"};
-  }
-  return {std::string(PAMOR_SOURCE_DIR) + "/plugins/web/static", std::string(PAMOR_SOURCE_DIR) + "/assets/g1/urdf"};
-}
-
 /// Checks one rater's answers against the stimuli they were shown and saves them as
 /// DIR/answers/<rater>.json (never over an earlier file); the reply names the file.
 std::string save_answers(const std::string& body, const std::string& dir, const json::Value& stimuli) {
@@ -306,16 +291,11 @@ int study_serve(const Args& args) {
   if (!stimuli.is_object() || !stimuli.find("format") || stimuli.at("format").as_string() != study::kStimuliFormat)
     throw Error(dir + "/stimuli.json: not a stimuli file (pamor study make writes them)");
   web::WebOptions wo;
-  const std::string spec = args.str("--http");
-  const std::size_t colon = spec.rfind(':');
-  wo.address = colon == std::string::npos ? "127.0.0.1" : spec.substr(0, colon);
-  const std::string port = colon == std::string::npos ? spec : spec.substr(colon + 1);
-  char* end = nullptr;
-  const long p = std::strtol(port.c_str(), &end, 10);
-  if (port.empty() || *end != '\0' || p < 1 || p > 65535) throw UsageError("--http: the port must be 1..65535, got '" + port + "'");
-  wo.port = static_cast<std::uint16_t>(p);
+  const HttpSpec h = parse_http_spec(args.str("--http"));
+  wo.address = h.address;
+  wo.port = h.port;
   wo.token = args.str("--http-token", "");
-  std::tie(wo.static_dir, wo.robot_dir) = study_web_dirs();
+  std::tie(wo.static_dir, wo.robot_dir) = web_dirs("study.html");
   wo.index = "study.html";
   wo.extra_files.emplace_back("/stimuli.json", dir + "/stimuli.json");
   for (const char* list : {"clips", "neutral"})

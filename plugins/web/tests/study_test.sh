@@ -14,7 +14,7 @@ mkdir -p "$out"
 "$pamor" study make --model "$model" --actions "wave both hands,walk forward" --seconds 2 --out "$out/stimuli" > "$out/make.out" 2>&1 ||
   { cat "$out/make.out"; echo "FAIL: study make"; exit 1; }
 port=8766
-"$pamor" study serve --stimuli "$out/stimuli" --http 127.0.0.1:$port --duration 240 > "$out/serve.out" 2>&1 &
+"$pamor" study serve --stimuli "$out/stimuli" --http 127.0.0.1:$port --duration 540 > "$out/serve.out" 2>&1 &
 serve=$!
 for i in $(seq 1 100); do
   grep -q "^study page http" "$out/serve.out" && break

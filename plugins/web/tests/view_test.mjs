@@ -6,23 +6,14 @@
 // server keeps streaming. Screenshots go to OUT_DIR.
 //
 //   node view_test.mjs URL OUT_DIR UI_DIR       (UI_DIR: plugins/web/ui, where npm ci installed playwright-core)
-import { createRequire } from 'node:module';
 import { writeFileSync } from 'node:fs';
+import { checker, launchChromium } from './chromium.mjs';
 
 const [url, outDir, uiDir] = process.argv.slice(2);
-const { chromium } = createRequire(`${uiDir}/package.json`)('playwright-core');
-const failures = [];
-const check = (ok, what) => {
-  console.log(`${ok ? 'ok:  ' : 'FAIL:'} ${what}`);
-  if (!ok) failures.push(what);
-};
+const { check, failures } = checker();
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 
-const browser = await chromium.launch({
-  executablePath: process.env.PAMOR_CHROMIUM || '/usr/bin/chromium',
-  args: ['--no-sandbox', '--disable-gpu', '--enable-unsafe-swiftshader', '--use-angle=swiftshader', '--disable-quic', '--no-first-run',
-    '--disable-background-networking', '--disable-component-update', '--disable-sync'],
-});
+const browser = await launchChromium(uiDir);
 try {
   const page = await browser.newPage({ viewport: { width: 1280, height: 900 } });
   const consoleErrors = [];

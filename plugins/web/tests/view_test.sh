@@ -12,7 +12,7 @@ command -v node >/dev/null || skip "node not found (Node.js: the test drives Chr
 mkdir -p "$out"
 port=8765
 "$pamor" serve --model "$model" --transport lcm --lcm-url memq:// --prompt "wave both hands" --http 127.0.0.1:$port \
-  --duration 240 > "$out/serve.out" 2>&1 &
+  --duration 540 > "$out/serve.out" 2>&1 &
 serve=$!
 for i in $(seq 1 100); do
   grep -q "^web view http" "$out/serve.out" && break

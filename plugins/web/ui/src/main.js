@@ -37,6 +37,7 @@ view.world.add(trailLine);
 loadG1(view.world).then((r) => {
   robot = r;
   state.robotLoaded = true;
+  view.render();
   if (state.lastFrame) pose(state.lastFrame);
 }, (e) => error(`robot model: ${e}`));
 
@@ -49,6 +50,7 @@ function pose(f) {
     trailGeometry.setFromPoints(trail.points);
   }
   trailLine.visible = $('trail').checked;
+  view.render();
 }
 
 // --- the valence-arousal pad -------------------------------------------------------------------

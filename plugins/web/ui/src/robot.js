@@ -27,20 +27,28 @@ export function makeView(el, { background = 0xf2f3f5 } = {}) {
   const world = new THREE.Group();
   world.rotation.x = -Math.PI / 2;  // z-up (ROS) inside a y-up scene
   scene.add(world);
+  // Drawn on demand (a new pose, a camera move, a resize), at most once per animation frame: a
+  // software-rendered WebGL view drawn continuously takes a whole core.
+  let pending = false;
+  const render = () => {
+    if (pending) return;
+    pending = true;
+    requestAnimationFrame(() => {
+      pending = false;
+      renderer.render(scene, camera);
+    });
+  };
+  controls.addEventListener('change', render);
   const resize = () => {
     const w = el.clientWidth, h = el.clientHeight;
     renderer.setSize(w, h, false);
     camera.aspect = w / Math.max(h, 1);
     camera.updateProjectionMatrix();
+    render();
   };
   window.addEventListener('resize', resize);
   resize();
-  const animate = () => {
-    requestAnimationFrame(animate);
-    renderer.render(scene, camera);
-  };
-  animate();
-  return { renderer, scene, camera, controls, world, resize };
+  return { renderer, scene, camera, controls, world, resize, render };
 }
 
 /// Loads the G1 into `world`; resolves with the robot. Every request carries the token.

@@ -162,6 +162,8 @@ async function start() {
     playing.frame = (playing.frame + 1) % n;
     applyPose(robots.clip, state.stimuli.joints, playing.clip[playing.frame]);
     applyPose(robots.neutral, state.stimuli.joints, playing.neutral[playing.frame]);
+    views.clip.render();
+    views.neutral.render();
   }, 1000 / (state.stimuli.fps || 20));
   await showTrial(0);
 }
