@@ -5,7 +5,9 @@
 #     (at -O1 with line tables only, as the sanitizers' documentation suggests: the same checks,
 #     a cheaper compile than -O2 -g; the tool without the paper preset, which no test runs; not the
 #     pure-Python training tests, which run no C++, nor the evaluation protocol's end-to-end test,
-#     which scores Python code through the same pamor commands other tests check: both are run by the first form)
+#     which scores Python code through the same pamor commands other tests check, nor the study page's
+#     browser test, whose page under an ASan server did not get through its first trial in 2 minutes
+#     (the server's own test, test_web_server, does run here): all are run by the first form)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 jobs=$(nproc)
@@ -16,7 +18,7 @@ if [ "${1:-}" = --sanitize ]; then
     -DPAMOR_WARNINGS_AS_ERRORS=ON -DPAMOR_TOOL_PRESETS="small;tiny" -DPAMOR_BUILD_PRESETS=OFF -DPAMOR_SANITIZE=address,undefined -DPAMOR_WITH_MUJOCO=OFF -DPAMOR_WITH_LCM=OFF -DPAMOR_BUILD_BENCHMARKS=OFF
   cmake --build build-sanitize -j"$jobs"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E '^(install_and_find_package|training_unittests|metrics_command)$'
+    ctest --test-dir build-sanitize --output-on-failure -j"$jobs" -E '^(install_and_find_package|training_unittests|metrics_command|web_study_chromium)$'
   exit 0
 fi
 

@@ -20,14 +20,14 @@ try {
   const picks = [['sad', 'bored', 'tense'], ['happy', 'content', 'excited'], ['tense', 'distressed', 'sad'],
     ['relaxed', 'content', 'bored'], ['excited', 'happy', 'tense']];
   for (let k = 0; k < 5; ++k) {
-    await page.waitForFunction((i) => window.pamorStudy.state.index === i && window.pamorStudy.state.ready, k, { timeout: 120000 });
+    await page.waitForFunction((i) => window.pamorStudy?.state.index === i && window.pamorStudy.state.ready, k, { timeout: 120000 });
     check(await page.locator('#next').isDisabled(), `trial ${k + 1}: "next" waits for the answers`);
     for (const e of picks[k]) await page.click(`#choices button[data-emotion="${e}"]`);
     await page.click(`input[name=nat][value="${1 + (k % 5)}"]`);
     if (k === 0) await page.screenshot({ path: `${outDir}/study-page.png` });
     await page.click('#next');
   }
-  await page.waitForFunction(() => window.pamorStudy.state.saved || window.pamorStudy.state.errors.length > 0, null, { timeout: 120000 });
+  await page.waitForFunction(() => window.pamorStudy?.state.saved || window.pamorStudy?.state.errors.length > 0, null, { timeout: 120000 });
   const st = await page.evaluate(() => window.pamorStudy.state);
   check(st.saved, `the answers were saved on the server${st.errors.length ? `: ${st.errors.join(' | ')}` : ''}`);
   check(st.answers.length === 5 && st.answers.every((a, i) => a.ranked[0] === picks[i][0]), 'the page recorded the 5 answers as given');

@@ -29,7 +29,7 @@ try {
       return false;
     }
   };
-  await waitFor(() => window.pamorView.state.robotLoaded && window.pamorView.state.frames > 20, null, 60000, 'robot loaded and frames arriving');
+  await waitFor(() => window.pamorView?.state.robotLoaded && window.pamorView.state.frames > 20, null, 60000, 'robot loaded and frames arriving');
   await sleep(1500);  // the first primitives
 
   // The robot is drawn: pixels of the 3D view that are not the background, and they move.
