@@ -57,9 +57,11 @@ function(pamor_tool_sources target)
     target_compile_definitions(${target} PRIVATE PAMOR_HAVE_MUJOCO=1)
   endif()
   if(TARGET pamor_mujoco_render)
-    target_sources(${target} PRIVATE pamor/cmd_render.cpp)
+    target_sources(${target} PRIVATE pamor/cmd_render.cpp pamor/study_video.cpp)
     target_link_libraries(${target} PRIVATE pamor::mujoco_render)
     target_compile_definitions(${target} PRIVATE PAMOR_HAVE_MUJOCO_RENDER=1)
+  else()
+    target_sources(${target} PRIVATE pamor/study_video_missing.cpp)  # study make says why it has no videos
   endif()
   target_sources(${target} PRIVATE pamor/cmd_mujoco_missing.cpp)
   # send/log2csv/serve need the LCM plugin; without it they say so.

@@ -19,5 +19,8 @@ if(TARGET pamor)
   pamor_add_test(test_study test_study.cpp)
   target_compile_definitions(test_study PRIVATE PAMOR_EXE="$<TARGET_FILE:pamor>" PAMOR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   target_include_directories(test_study PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
+  if(TARGET pamor_mujoco_render)  # the tool makes stimulus videos
+    target_compile_definitions(test_study PRIVATE PAMOR_HAVE_MUJOCO_RENDER=1)
+  endif()
   add_dependencies(test_study pamor)
 endif()

@@ -290,7 +290,7 @@ TEST(StudyCommand, MakesStimuliThatCarryTheirAffect) {
   TempDir dir;
   const std::string out = dir.file("stimuli");
   const pamor::test::CliResult r = pamor::test::run_cli(
-      PAMOR_EXE, "study make --model " + std::string(PAMOR_SOURCE_DIR) + "/weights/pamor-small --actions \"wave both hands, walk forward\" --seconds 2 --out " + out);
+      PAMOR_EXE, "study make --model " + std::string(PAMOR_SOURCE_DIR) + "/weights/pamor-small --actions \"wave both hands, walk forward\" --seconds 2 --video off --out " + out);
   ASSERT_EQ(r.status, 0) << r.output;
   std::ifstream in(out + "/stimuli.json");
   std::stringstream text;
@@ -330,5 +330,61 @@ TEST(StudyCommand, MakesStimuliThatCarryTheirAffect) {
   EXPECT_FALSE(exists(dir.file("bad")));
   EXPECT_FALSE(exists(dir.file("bad.partial")));
 }
+
+#if defined(PAMOR_HAVE_MUJOCO_RENDER)
+/// One frame of a video as RGB bytes, decoded by ffmpeg (not by anything of ours).
+std::vector<unsigned char> decoded_frame(const std::string& video, double at_s) {
+  const pamor::test::CliResult r = pamor::test::run_cli(
+      "ffmpeg", "-v error -ss " + std::to_string(at_s) + " -i " + video + " -frames:v 1 -f rawvideo -pix_fmt rgb24 - 2>/dev/null");
+  return std::vector<unsigned char>(r.output.begin(), r.output.end());
+}
+
+TEST(StudyCommand, MakesAVideoOfEveryClipThatFfmpegReadsBack) {
+  if (pamor::test::run_cli("command -v ffprobe >/dev/null && command -v", "ffmpeg").status != 0)
+    GTEST_SKIP() << "ffmpeg/ffprobe not installed (scripts/setup-debian.sh mujoco installs them)";
+  TempDir dir;
+  const std::string out = dir.file("stimuli");
+  const pamor::test::CliResult r = pamor::test::run_cli(
+      PAMOR_EXE, "study make --model " + std::string(PAMOR_SOURCE_DIR) +
+                     "/weights/pamor-small --actions \"wave both hands\" --seconds 0.8 --video on --video-size 96x120 --video-fps 10 --out " + out);
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(out + "/stimuli.json");
+  std::stringstream text;
+  text << in.rdbuf();
+  const pamor::json::Value doc = pamor::json::parse(text.str(), "stimuli.json");
+  EXPECT_EQ(doc.at("video").at("codec").as_string(), "h264");
+  EXPECT_EQ(doc.at("video").at("width").as_number(), 96);
+  std::string happy, sad;
+  for (const pamor::json::Value& c : doc.at("clips").as_array()) {
+    const std::string v = out + "/" + c.at("video").as_string();
+    ASSERT_TRUE(exists(v)) << v;
+    EXPECT_TRUE(exists(out + "/" + c.at("neutral_video").as_string()));
+    // What ffprobe finds in the file: H.264, 4:2:0, the size asked for, and the clip's 0.8 s
+    // (16 frames at 20 Hz, spanning 0.75 s) resampled to 10 frames a second: 8 frames.
+    const pamor::test::CliResult probe = pamor::test::run_cli(
+        "ffprobe", "-v error -select_streams v:0 -count_frames -show_entries stream=codec_name,pix_fmt,width,height,nb_read_frames -of csv=p=0 " + v);
+    EXPECT_EQ(probe.output, "h264,96,120,yuv420p,8\n") << v;
+    if (c.at("emotion").as_string() == "happy") happy = v;
+    if (c.at("emotion").as_string() == "sad") sad = v;
+  }
+  // The pictures show something (not one flat colour), and a happy clip is not a sad one.
+  const std::vector<unsigned char> h = decoded_frame(happy, 0.5), s = decoded_frame(sad, 0.5);
+  ASSERT_EQ(h.size(), 96u * 120u * 3u);
+  ASSERT_EQ(s.size(), h.size());
+  double mean = 0, var = 0, diff = 0;
+  for (unsigned char x : h) mean += x / double(h.size());
+  for (std::size_t i = 0; i < h.size(); ++i) var += (h[i] - mean) * (h[i] - mean) / double(h.size()), diff += std::abs(int(h[i]) - int(s[i]));
+  EXPECT_GT(std::sqrt(var), 10.0);
+  EXPECT_GT(diff / double(h.size()), 0.5);
+  // --video on where ffmpeg cannot be found: refused before any clip is generated, nothing written.
+  const pamor::test::CliResult no_ffmpeg = pamor::test::run_cli(
+      "env PATH=/nonexistent " + std::string(PAMOR_EXE), "study make --model " + std::string(PAMOR_SOURCE_DIR) +
+                                                            "/weights/pamor-small --actions walk --video on --out " + dir.file("nov"));
+  EXPECT_NE(no_ffmpeg.status, 0);
+  EXPECT_NE(no_ffmpeg.output.find("ffmpeg is not on PATH"), std::string::npos) << no_ffmpeg.output;
+  EXPECT_EQ(no_ffmpeg.output.find("clips,"), std::string::npos) << no_ffmpeg.output;
+  EXPECT_FALSE(exists(dir.file("nov")));
+}
+#endif
 
 }  // namespace

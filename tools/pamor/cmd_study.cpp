@@ -4,6 +4,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <memory>
+#include <optional>
 #include <fstream>
 #include <sstream>
 
@@ -16,6 +18,7 @@
 #include "model_preset.hpp"
 #include "study_score.hpp"
 #include "study_stimuli.hpp"
+#include "study_video.hpp"
 #if defined(PAMOR_HAVE_WEB)
 #include <atomic>
 #include <csignal>
@@ -150,7 +153,7 @@ std::vector<std::string> split_actions(const std::string& list) {
 /// Rolls every stimulus out from the standing pose into OUT.partial/, then renames it to OUT: a
 /// folder that exists is complete.
 template <class Preset> int run_study_make(const Args& args, const std::vector<study::Stimulus>& stimuli, double seconds,
-                                           const std::string& out) {
+                                           const std::string& out, const std::optional<study::VideoSpec>& video) {
   namespace fs = std::filesystem;
   const std::string model_dir = args.str("--model");
   typename Generator<Preset>::Options opt;
@@ -164,6 +167,7 @@ template <class Preset> int run_study_make(const Args& args, const std::vector<s
   std::error_code ec;
   fs::remove_all(tmp, ec);
   fs::create_directories(tmp + "/clips", ec);
+  if (!ec && video) fs::create_directories(tmp + "/videos", ec);
   if (ec) throw Error(tmp + ": cannot create (" + ec.message() + ")");
   struct Cleanup {
     std::string dir;
@@ -174,6 +178,8 @@ template <class Preset> int run_study_make(const Args& args, const std::vector<s
     }
   } cleanup{tmp};
 
+  std::unique_ptr<study::VideoRenderer> renderer;
+  if (video) renderer = std::make_unique<study::VideoRenderer>(*video);
   const G1Kinematics<double> fk;
   json::Value::Array clips, neutrals;
   const auto t0 = std::chrono::steady_clock::now();
@@ -187,6 +193,8 @@ template <class Preset> int run_study_make(const Args& args, const std::vector<s
     const generate_detail::Rollout r = generate_detail::rollout(*gen, spec, fk, [](std::size_t, const generate_detail::MeasuredPrimitive&) {});
     const std::string file = "clips/" + s.id + ".csv";
     write_motion_csv(tmp + "/" + file, r.motion);
+    const std::string video_file = "videos/" + s.id + ".mp4";
+    if (renderer) renderer->write(r.motion, tmp + "/" + video_file);
     // The measured affect of the clip: its primitives after the first (which starts from standing).
     double v = 0, a = 0;
     const std::size_t first = r.primitives.size() > 1 ? 1 : 0;
@@ -201,7 +209,10 @@ template <class Preset> int run_study_make(const Args& args, const std::vector<s
     c.emplace_back("arousal", json::Value::from_number(s.arousal));
     c.emplace_back("seed", json::Value::from_number(double(s.seed)));
     c.emplace_back("motion", json::Value::from_string(file));
+    if (renderer) c.emplace_back("video", json::Value::from_string(video_file));
     if (s.emotion >= 0) c.emplace_back("neutral", json::Value::from_string("clips/" + study::slug(s.action) + "-neutral.csv"));
+    if (s.emotion >= 0 && renderer)
+      c.emplace_back("neutral_video", json::Value::from_string("videos/" + study::slug(s.action) + "-neutral.mp4"));
     c.emplace_back("measured_valence", json::Value::from_number(v));
     c.emplace_back("measured_arousal", json::Value::from_number(a));
     (s.emotion >= 0 ? clips : neutrals).push_back(json::Value::from_object(std::move(c)));
@@ -226,6 +237,14 @@ template <class Preset> int run_study_make(const Args& args, const std::vector<s
   doc.emplace_back("fps", json::Value::from_number(kFeatureFps));
   doc.emplace_back("seconds", json::Value::from_number(double(generate_detail::primitives_for(seconds)) * generate_detail::kPrimitiveSeconds));
   doc.emplace_back("radius", json::Value::from_number(std::hypot(stimuli.front().valence, stimuli.front().arousal)));
+  if (video) {
+    json::Value::Object v;
+    v.emplace_back("codec", json::Value::from_string("h264"));
+    v.emplace_back("width", json::Value::from_number(video->width));
+    v.emplace_back("height", json::Value::from_number(video->height));
+    v.emplace_back("fps", json::Value::from_number(video->fps));
+    doc.emplace_back("video", json::Value::from_object(std::move(v)));
+  }
   json::Value::Array names, joints;
   for (const char* n : study::kEmotionNames) names.push_back(json::Value::from_string(n));
   doc.emplace_back("emotions", json::Value::from_array(std::move(names)));
@@ -252,10 +271,28 @@ int study_make(const Args& args) {
   const double radius = args.get_double("--radius", study::kDefaultRadius, Range::closed(1e-3, 1.0));
   const std::uint64_t seed = std::uint64_t(args.get_int("--seed", 1, 0, 1LL << 53));
   args.get_size("--threads", 1, 1, kMaxThreads);
+  // Videos: "auto" (default) makes them where this build has the renderer and ffmpeg is on PATH,
+  // "on" requires them (checked here, before any clip is generated), "off" skips them.
+  const std::string video_mode = args.str("--video", "auto");
+  if (video_mode != "auto" && video_mode != "on" && video_mode != "off") throw UsageError("--video must be auto, on or off");
+  std::optional<study::VideoSpec> video;
+  if (video_mode != "off") {
+    study::VideoSpec spec;
+    if (args.has("--video-size")) {
+      const std::vector<long long> wh = args.get_ints("--video-size", 'x', 2, 16, 4096);
+      if (wh[0] % 2 || wh[1] % 2) throw UsageError("--video-size: width and height must be even (H.264 4:2:0)");
+      spec.width = int(wh[0]), spec.height = int(wh[1]);
+    }
+    spec.fps = args.get_double("--video-fps", spec.fps, Range::closed(10.0, 120.0));
+    const std::string why = study::video_unavailable();
+    if (why.empty()) video = spec;
+    else if (video_mode == "on") throw Error("study make --video on: " + why);
+    else std::fprintf(stderr, "pamor study make: no videos, only motion CSVs: %s\n", why.c_str());
+  }
   std::vector<study::Stimulus> stimuli = study::plan_stimuli(actions, radius, seed);
   study::assign_sets(stimuli);
   const std::string model_dir = args.str("--model");
-  return with_model_preset(model_dir, [&](auto preset) { return run_study_make<decltype(preset)>(args, stimuli, seconds, out); });
+  return with_model_preset(model_dir, [&](auto preset) { return run_study_make<decltype(preset)>(args, stimuli, seconds, out, video); });
 }
 
 #if defined(PAMOR_HAVE_WEB)
@@ -299,7 +336,9 @@ int study_serve(const Args& args) {
   wo.index = "study.html";
   wo.extra_files.emplace_back("/stimuli.json", dir + "/stimuli.json");
   for (const char* list : {"clips", "neutral"})
-    for (const json::Value& c : stimuli.at(list).as_array()) wo.extra_files.emplace_back("/" + c.at("motion").as_string(), dir + "/" + c.at("motion").as_string());
+    for (const json::Value& c : stimuli.at(list).as_array())
+      for (const char* file : {"motion", "video"})  // the video where study make made one
+        if (const json::Value* f = c.find(file)) wo.extra_files.emplace_back("/" + f->as_string(), dir + "/" + f->as_string());
   wo.on_post = [&](const std::string& body) { return save_answers(body, dir, stimuli); };
   web::WebServer server(wo, runtime::CommandPort{});
   struct sigaction sa {};

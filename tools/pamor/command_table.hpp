@@ -308,11 +308,12 @@ inline std::vector<CommandSpec> make_table() {
                retarget_checks()});
 
   t.push_back({"study",
-               "pamor study make --model DIR --actions A,B,... --out DIR [--seconds S] [--seed N] [--radius R] [--threads N] | "
+               "pamor study make --model DIR --actions A,B,... --out DIR [--seconds S] [--seed N] [--radius R] [--threads N] "
+               "[--video auto|on|off] [--video-size WxH] [--video-fps F] | "
                "pamor study serve --stimuli DIR --http [ADDR:]PORT [--http-token T] [--duration S] | "
                "pamor study score ANSWERS.json... --out DIR",
                "the user study: make its stimuli, serve its page, score its answers (Top-1, Top-3, weighted kappa, naturalness; docs/study.md)",
-               {{"--out", "DIR", "make: the new stimuli folder (stimuli.json, clips/*.csv; must not exist yet, written whole or\n"
+               {{"--out", "DIR", "make: the new stimuli folder (stimuli.json, clips/*.csv, videos/*.mp4; must not exist yet, written whole or\n"
                                  "not at all); score: DIR/scores.json, DIR/scores.md, DIR/confusion-<method>.svg (created\n"
                                  "if missing; each file written whole or not at all)"},
                 {"--model", "DIR", "make: the model folder that generates the clips"},
@@ -321,6 +322,10 @@ inline std::vector<CommandSpec> make_table() {
                 {"--seed", "N", "make: the first action's seed; action i uses N + i for all its clips (default 1)"},
                 {"--radius", "R", "make: where on the circle the emotions are commanded, in (0, 1] (default " + num(0.8) + ")"},
                 {"--threads", "N", "make: threads for the networks, 1.." + threads_max + " (default 1)"},
+                {"--video", "MODE", "make: videos/<clip>.mp4 beside each CSV (MuJoCo renderer + ffmpeg, H.264): auto (default:\n"
+                                    "where this build and machine can), on (fail before generating if they cannot), off"},
+                {"--video-size", "WxH", "make: the videos' size in pixels, even (default 480x600)"},
+                {"--video-fps", "F", "make: the videos' frame rate, in [10, 120] (default 30; the 20 Hz clip is interpolated)"},
                 {"--stimuli", "DIR", "serve: a folder from study make; answers are saved in DIR/answers/<rater>.json"},
                 {"--http", "[ADDR:]PORT", "serve: the study page at http://ADDR:PORT/ (web plugin; ADDR default 127.0.0.1, any\n"
                                           "other address needs --http-token)"},
@@ -328,7 +333,7 @@ inline std::vector<CommandSpec> make_table() {
                 {"--duration", "S", "serve: stop after S seconds (default: until SIGINT or SIGTERM)"}},
                "  make: every action x Russell's eight emotions (happy, excited, tense, distressed, sad, bored,\n"
                "  relaxed, content: one per 45-degree wedge) plus a neutral reference per action, as 20 Hz motion\n"
-               "  CSVs, split into two balanced sets (stimuli.json).\n"
+               "  CSVs and MP4 videos, split into two balanced sets (stimuli.json).\n"
                "  serve: the study page (a rater opens http://ADDR:PORT/?rater=CODE&set=A): each clip beside its\n"
                "  neutral reference, three of the eight emotions ranked, naturalness 1-5, in a shuffled order.\n"
                "  score: ANSWERS.json holds one rater's answers each (format pamor-study-answers). Scores per\n"

@@ -52,6 +52,7 @@ const char* content_type_of(const std::string& name) {
   if (ext == ".urdf") return "application/xml";
   if (ext == ".svg") return "image/svg+xml";
   if (ext == ".png") return "image/png";
+  if (ext == ".mp4") return "video/mp4";
   if (ext == ".txt" || ext == ".md") return "text/plain; charset=utf-8";
   return "application/octet-stream";  // meshes (.STL)
 }

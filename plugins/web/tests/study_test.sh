@@ -1,5 +1,5 @@
 #!/bin/sh
-# The user-study kit end to end: `pamor study make` (2 actions, 2 s clips), `pamor study serve` on
+# The user-study kit end to end: `pamor study make` (2 actions, 2 s clips, small videos), `pamor study serve` on
 # loopback (inside the private network namespace ctest runs this in), a scripted rater in headless
 # Chromium (tests/study_test.mjs), then `pamor study score` on the saved answers.
 #   study_test.sh PAMOR MODEL_DIR UI_DIR OUT_DIR        (exit 77: skipped, with the reason)
@@ -11,7 +11,8 @@ command -v node >/dev/null || skip "node not found (Node.js: the test drives Chr
 [ -f "$ui/node_modules/playwright-core/package.json" ] || skip "playwright-core not installed (npm ci --prefix $ui)"
 rm -rf "$out"
 mkdir -p "$out"
-"$pamor" study make --model "$model" --actions "wave both hands,walk forward" --seconds 2 --out "$out/stimuli" > "$out/make.out" 2>&1 ||
+"$pamor" study make --model "$model" --actions "wave both hands,walk forward" --seconds 2 \
+  --video on --video-size 160x200 --video-fps 10 --out "$out/stimuli" > "$out/make.out" 2>&1 ||
   { cat "$out/make.out"; echo "FAIL: study make"; exit 1; }
 port=8766
 "$pamor" study serve --stimuli "$out/stimuli" --http 127.0.0.1:$port --duration 540 > "$out/serve.out" 2>&1 &

@@ -1,5 +1,6 @@
 // The PAMoR user-study page (docs/study.md), served by `pamor study serve`. Each trial plays a
-// stimulus beside its action's neutral reference; the rater ranks three of Russell's eight emotions
+// stimulus beside its action's neutral reference (the stimuli's videos where study make made them,
+// else the motion CSVs drawn in 3D; ?view=3d asks for 3D); the rater ranks three of Russell's eight emotions
 // and rates naturalness 1-5. The order is shuffled per rater, and the method is never shown. At the
 // end the answers (format pamor-study-answers) are POSTed to the server, and offered for download
 // if that fails.
@@ -37,6 +38,7 @@ function shuffled(items, seedText) {
 const views = {};
 const robots = {};
 const playing = { clip: null, neutral: null, frame: 0 };
+let useVideo = false;
 
 async function fetchText(path) {
   const r = await fetch(withToken(path));
@@ -52,10 +54,26 @@ async function showTrial(k) {
   $('progress').textContent = `trial ${k + 1} of ${state.trials.length}`;
   for (const r of document.querySelectorAll('input[name=nat]')) r.checked = false;
   renderChoices();
+  if (useVideo) return showVideos(t);
   const [clip, neutral] = await Promise.all([fetchText(t.motion), fetchText(t.neutral)]);
   playing.clip = parseMotionCsv(clip);
   playing.neutral = parseMotionCsv(neutral);
   playing.frame = 0;
+  state.ready = true;
+}
+
+/// Both videos loaded, then started together from the beginning (they have the same length).
+async function showVideos(t) {
+  const pair = [[$('video-clip'), t.video], [$('video-neutral'), t.neutral_video]];
+  await Promise.all(pair.map(([v, src]) => new Promise((resolve, reject) => {
+    v.hidden = false;
+    v.oncanplaythrough = () => { v.oncanplaythrough = null; resolve(); };
+    v.onerror = () => reject(new Error(`${src}: the video does not play here (${v.error ? v.error.code : '?'})`));
+    v.src = withToken(src);
+    v.load();
+  }))).catch((e) => error(e.message));
+  for (const [v] of pair) v.currentTime = 0;
+  await Promise.all(pair.map(([v]) => v.play().catch((e) => error(`the video does not start: ${e.message}`))));
   state.ready = true;
 }
 
@@ -151,6 +169,9 @@ async function start() {
   if (limit > 0) trials = trials.slice(0, limit);
   state.trials = trials;
   $('trial').hidden = false;
+  useVideo = params.get('view') !== '3d' && trials.every((t) => t.video && t.neutral_video);
+  state.mode = useVideo ? 'video' : '3d';
+  if (useVideo) return showTrial(0);
   for (const which of ['clip', 'neutral']) {
     views[which] = makeView($(`view-${which}`));
     robots[which] = await loadG1(views[which].world);
