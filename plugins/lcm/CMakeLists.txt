@@ -58,6 +58,11 @@ if(PAMOR_BUILD_TESTS)
         COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/end_to_end.sh $<TARGET_FILE:pamor> ${PAMOR_LCM_LOGGER}
                 ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_BINARY_DIR}/end_to_end)
       set_tests_properties(lcm_end_to_end PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS lcm)
+      # serve --record, then --replay of its log: the same motion byte for byte (docs/runtime.md).
+      add_test(NAME lcm_record_replay
+        COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/record_replay.sh $<TARGET_FILE:pamor> ${PAMOR_LCM_LOGGER}
+                ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_BINARY_DIR}/record_replay)
+      set_tests_properties(lcm_record_replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS lcm)
     endif()
   endif()
 endif()

@@ -15,3 +15,5 @@ target_compile_definitions(test_affect_monitor PRIVATE PAMOR_SHIPPED_MODEL="${PR
 pamor_add_test(test_affect_loop test_affect_loop.cpp)
 # The executed-affect tap: routing of operator commands, the closed loop's commands, the reports.
 pamor_add_test(test_executed_affect test_executed_affect.cpp)
+# The command log of serve --record / --replay: exact round trip, cut-short logs, refusals.
+pamor_add_test(test_command_log test_command_log.cpp)

@@ -8,8 +8,12 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <cerrno>
+#include <cstring>
 #include <exception>
+#include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -21,10 +25,11 @@
 #include "pamor/generator_presets.hpp"
 #include "pamor/lcm/command_receiver.hpp"
 #include "pamor/lcm/sinks.hpp"
+#include "pamor/model/model_folder.hpp"
+#include "pamor/runtime/command_log.hpp"
 #include "pamor/runtime/player.hpp"
 #include "pamor/runtime/spsc_queue.hpp"
 #if defined(PAMOR_HAVE_WEB)
-#include "pamor/model/model_folder.hpp"
 #include "pamor/web/web_server.hpp"
 #include "web_options.hpp"
 #endif
@@ -54,6 +59,68 @@ class TelemetryQueue final : public runtime::StatusSink {
   std::atomic<std::uint64_t> lost_{0};
 };
 
+// --record: the generation thread hands each applied command over without blocking; this
+// (printing) thread writes it to LOG.partial, a line at a time and flushed, so that a recording
+// cut short by a crash still holds everything before it. At a clean end the end line is added and
+// the file renamed to LOG. A write that fails (a full disk) stops the recording, and the partial
+// file is removed: a log is either whole or absent.
+class CommandRecorder final : public runtime::CommandObserver {
+ public:
+  CommandRecorder(std::string path, const runtime::CommandLogHeader& h) : path_(std::move(path)), tmp_(path_ + ".partial") {
+    out_ = std::fopen(tmp_.c_str(), "wb");
+    if (!out_) throw Error(tmp_ + ": cannot open for writing");
+    put(runtime::command_log_header_line(h));
+    if (failed_) throw Error(tmp_ + ": write failed");
+  }
+  ~CommandRecorder() {
+    if (out_) std::fclose(out_);
+    if (!done_) std::remove(tmp_.c_str());
+  }
+  void on_applied(const runtime::AppliedCommand& c) noexcept override {
+    if (!queue_.push(c)) lost_.fetch_add(1, std::memory_order_relaxed);
+  }
+  /// Where the stream started a primitive (printing thread, from its telemetry).
+  void started(const runtime::PrimitiveTelemetry& t) { put(runtime::command_log_start_line({taken_++, t.first_sequence})); }
+  /// Writes what has arrived (printing thread).
+  void drain() {
+    runtime::AppliedCommand c;
+    while (queue_.pop(c)) {
+      ++written_;
+      if (!failed_) put(runtime::command_log_line(c));
+    }
+  }
+  /// The end line and the rename; false (and the file removed) if anything was not written.
+  /// `lost_starts`: primitives whose telemetry (and so whose start line) the printing queue lost.
+  bool finish(std::uint64_t steps, std::uint64_t lost_starts, std::string& why) {
+    drain();
+    const std::uint64_t lost = lost_.load() + lost_starts;
+    put(runtime::command_log_end_line(steps, written_, lost));
+    if (!failed_ && std::fclose(out_) != 0) failed_ = true;
+    out_ = nullptr;
+    if (failed_) return why = tmp_ + ": write failed (" + error_ + "); the recording is removed", false;
+    if (std::rename(tmp_.c_str(), path_.c_str()) != 0) return why = path_ + ": cannot move the finished log into place", false;
+    done_ = true;
+    if (lost > 0) return why = path_ + ": " + std::to_string(lost) + " commands or primitive starts came faster than they could be written and are missing", false;
+    return true;
+  }
+
+ private:
+  void put(const std::string& line) {
+    if (failed_) return;
+    if (std::fwrite(line.data(), 1, line.size(), out_) != line.size() || std::fflush(out_) != 0) {
+      failed_ = true;
+      error_ = std::strerror(errno);
+      std::fprintf(stderr, "pamor serve: %s: write failed (%s): recording stopped\n", tmp_.c_str(), error_.c_str());
+    }
+  }
+  std::string path_, tmp_, error_;
+  std::FILE* out_ = nullptr;
+  bool failed_ = false, done_ = false;
+  std::uint64_t written_ = 0, taken_ = 0;
+  runtime::SpscQueue<runtime::AppliedCommand, 1024> queue_;
+  std::atomic<std::uint64_t> lost_{0};
+};
+
 void print_primitive(const runtime::PrimitiveTelemetry& t) {
   std::printf("primitive %4llu  %6.1f ms  commanded v %+.2f a %+.2f  measured v %+.2f a %+.2f  misses %llu  commands %llu\n",
               (unsigned long long)t.primitive, double(t.generation_ms), double(t.valence), double(t.arousal),
@@ -67,6 +134,9 @@ struct ServeSettings {
   double duration = 0.0;
   std::string http_address, http_token;  // http_address empty: no web view
   std::uint16_t http_port = 0;
+  std::string record;                // --record LOG
+  std::optional<runtime::CommandLog> replay;  // --replay LOG, read before the model
+  std::string replay_path;
 };
 
 #if defined(PAMOR_HAVE_WEB)
@@ -85,17 +155,40 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
   namespace gd = generate_defaults;
   typename runtime::Player<Preset>::Options opt;
   opt.rate_hz = args.get_double("--rate", ld::kRate, Range::closed(ld::kMinRate, ld::kMaxRate));
-  opt.prompt = args.str("--prompt");
+  opt.prompt = args.str("--prompt", "");
   opt.valence = float(args.get_double("--valence", 0.0, Range::closed(-1.0, 1.0)));
   opt.arousal = float(args.get_double("--arousal", 0.0, Range::closed(-1.0, 1.0)));
   opt.seed = std::uint64_t(args.get_int("--seed", gd::kSeed, 0, gd::kMaxSeed));
   opt.generator.threads = args.get_size("--threads", gd::kThreads, 1, kMaxThreads);
+  if (s.replay) {  // the log's start settings; any also given must agree
+    const runtime::CommandLogHeader& h = s.replay->header;
+    auto agree = [&](const char* option, bool same) {
+      if (args.has(option) && !same) throw UsageError(std::string(option) + " differs from the replayed log's (leave it out)");
+    };
+    agree("--prompt", opt.prompt == h.prompt);
+    agree("--valence", opt.valence == h.valence);
+    agree("--arousal", opt.arousal == h.arousal);
+    agree("--seed", opt.seed == h.seed);
+    agree("--threads", opt.generator.threads == h.threads);
+    opt.prompt = h.prompt, opt.valence = h.valence, opt.arousal = h.arousal, opt.seed = h.seed, opt.generator.threads = std::size_t(h.threads);
+    const std::string preset = model::ModelFolder::open(s.model, /*verify_digests=*/false).preset;
+    if (preset != h.preset) throw Error("--replay: the log was recorded with a " + h.preset + " model, " + s.model + " is " + preset);
+  }
 
   // The publishers share one instance (both run on the control thread); the receiver has its own.
   ::lcm::LCM publisher(s.url), subscriber(s.url);
   if (!publisher.good() || !subscriber.good()) throw Error("LCM: cannot open provider '" + s.url + "'");
 
   std::unique_ptr<runtime::Player<Preset>> player = runtime::Player<Preset>::load(s.model, opt);
+  std::unique_ptr<CommandRecorder> recorder;
+  if (!s.record.empty()) {
+    runtime::CommandLogHeader h;
+    h.model = s.model, h.preset = player->generator().model_folder().preset, h.prompt = opt.prompt;
+    h.valence = opt.valence, h.arousal = opt.arousal, h.seed = opt.seed, h.rate_hz = opt.rate_hz, h.threads = opt.generator.threads;
+    recorder = std::make_unique<CommandRecorder>(s.record, h);
+    player->observe_commands(recorder.get());
+  }
+  if (s.replay) player->replay_commands(s.replay->commands, s.replay->starts);
   lcm::LcmFrameSink frames(publisher, s.frame_channel);
   lcm::LcmStatusSink status(publisher, s.model, s.status_channel, kernel_description());
   TelemetryQueue printed;
@@ -149,12 +242,17 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
     loop_done.store(true);
   });
   runtime::PrimitiveTelemetry t;
+  auto take = [&](const runtime::PrimitiveTelemetry& x) {
+    print_primitive(x);
+    if (recorder) recorder->started(x);
+  };
   while (!loop_done.load()) {
-    while (printed.pop(t)) print_primitive(t);
+    while (printed.pop(t)) take(t);
+    if (recorder) recorder->drain();
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }
   control.join();
-  while (printed.pop(t)) print_primitive(t);
+  while (printed.pop(t)) take(t);
   receiver.stop();
 #if defined(PAMOR_HAVE_WEB)
   if (web_view) {
@@ -171,6 +269,8 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
   status.on_status(last);
   player->shutdown();
   if (failure) std::rethrow_exception(failure);
+  std::string record_error;
+  const bool recorded = !recorder || recorder->finish(last.primitives, printed.lost(), record_error);
 
   std::printf("stopped (%s): %llu frames, %llu primitives, %llu deadline misses; commands %llu applied, %llu rejected, %llu dropped; "
               "LCM messages %llu received, %llu bad\n",
@@ -184,6 +284,15 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
                  (unsigned long long)status.failed());
   if (printed.lost() > 0) std::fprintf(stderr, "pamor serve: %llu primitive lines not printed (printing fell behind)\n",
                                        (unsigned long long)printed.lost());
+  if (s.replay) {
+    std::printf("replayed %s: %zu commands%s\n", s.replay_path.c_str(), s.replay->commands.size(),
+                s.replay->complete ? "" : " (the log was cut short: it has no end line)");
+  }
+  if (!recorded) {
+    std::fprintf(stderr, "pamor serve: --record: %s\n", record_error.c_str());
+    return 1;
+  }
+  if (recorder) std::printf("recorded %s\n", s.record.c_str());
   return 0;
 }
 
@@ -195,8 +304,23 @@ int cmd_serve(int argc, char** argv) {
   const Args args(argc, argv, command_spec("serve"));
   if (!args.positional().empty()) throw UsageError("unexpected argument " + args.positional()[0]);
   if (args.str("--transport") != "lcm") throw UsageError("--transport must be lcm, got '" + args.str("--transport") + "'");
-  args.str("--prompt");
   ServeSettings s;
+  if (args.has("--record") && args.has("--replay")) throw UsageError("--record and --replay are each other's opposite: give one");
+  if (args.has("--replay")) {
+    s.replay_path = args.str("--replay");
+    s.replay = runtime::read_command_log(s.replay_path);
+    if (s.replay->lost > 0)
+      std::fprintf(stderr, "pamor serve: %s lost %llu commands while recording: this replay will differ from the run\n",
+                   s.replay_path.c_str(), (unsigned long long)s.replay->lost);
+  } else {
+    args.str("--prompt");  // required without a log
+  }
+  if (args.has("--record")) {
+    s.record = args.str("--record");
+    if (s.record.empty()) throw UsageError("--record needs a file name");
+    std::error_code ec;
+    if (std::filesystem::exists(s.record, ec)) throw Error(s.record + ": already exists (--record writes a new log)");
+  }
   s.model = args.str("--model");
   s.url = args.str("--lcm-url", ld::kUrl);
   s.frame_channel = args.str("--frame-channel", ld::kFrameChannel);

@@ -376,9 +376,9 @@ inline std::vector<CommandSpec> make_table() {
                "  error (exit 1) and leaves no CSV.\n"});
 
   t.push_back({"serve",
-               "pamor serve --model DIR --transport lcm --prompt P [--valence V] [--arousal A] [--lcm-url URL] [--rate HZ] "
+               "pamor serve --model DIR --transport lcm (--prompt P | --replay LOG) [--valence V] [--arousal A] [--lcm-url URL] [--rate HZ] "
                "[--seed N] [--threads N] [--duration S] [--frame-channel C] [--command-channel C] [--status-channel C] "
-               "[--http [ADDR:]PORT [--http-token T]]",
+               "[--http [ADDR:]PORT [--http-token T]] [--record LOG | --replay LOG]",
                "generate in real time and stream the frames over LCM (and to a web view), taking commands (LCM plugin)",
                {{"--model", "DIR", "a model folder (weights/pamor-small); checked against its manifest"},
                 {"--transport", "lcm", "how the stream leaves the process (lcm: the only one so far)"},
@@ -398,7 +398,12 @@ inline std::vector<CommandSpec> make_table() {
                                               ld::kStatusChannel + ")"},
                 {"--http", "[ADDR:]PORT", "also serve the live web view (web plugin) at http://ADDR:PORT/ (ADDR default\n"
                                           "127.0.0.1; any other address needs --http-token). See docs/web.md"},
-                {"--http-token", "T", "the access token every web request must carry (?token=T): letters, digits, '-', '_'"}},
+                {"--http-token", "T", "the access token every web request must carry (?token=T): letters, digits, '-', '_'"},
+                {"--record", "LOG", "write the start settings and every applied command, at the step it took effect, to LOG\n"
+                                    "(JSON lines; LOG.partial while running, renamed at the end; docs/runtime.md)"},
+                {"--replay", "LOG", "start as LOG says and apply its commands at their steps instead of live ones (which\n"
+                                    "are counted and dropped): the same primitives again. --prompt, --valence, --arousal,\n"
+                                    "--seed and --threads come from LOG (given as well, they must agree)"}},
                "  Prints one line per primitive: its index, generation time, the commanded and measured\n"
                "  valence/arousal and the deadline misses so far. SIGINT or SIGTERM ends the stream: a final\n"
                "  status is published and it exits 0. Bad command messages are dropped and named on stderr.\n"

@@ -62,6 +62,33 @@ struct Command {
   }
 };
 
+/// A command as a Player applied it: on its generation thread, before it made step `step` (the
+/// count of what it had handed to the stream: primitives, and hold and stop markers). The same
+/// commands at the same steps, from the same model, seed and start, give the same primitives:
+/// this is what `pamor serve --record` logs and `--replay` plays back (command_log.hpp).
+struct AppliedCommand {
+  std::uint64_t step = 0;
+  Command command;
+};
+
+/// Where the stream started to play a primitive: the frame (StreamFrame::sequence) that
+/// PrimitiveTelemetry::first_sequence names. `primitive` counts the primitives the stream has
+/// taken since start, from 0 (unlike the generator's index, which a reset or resume restarts). A replay needs it only where wall time decided it: a
+/// primitive that ends a hold starts when the operator resumed, which the steps alone do not say.
+struct PrimitiveStart {
+  std::uint64_t primitive = 0, first_frame = 0;
+};
+
+/// Told of every command a Player applies, on its generation thread. It must not block or throw:
+/// copy the command into a queue and write it elsewhere.
+class CommandObserver {
+ public:
+  virtual void on_applied(const AppliedCommand& c) noexcept = 0;
+
+ protected:
+  ~CommandObserver() = default;
+};
+
 /// Why a command was not applied (counted per reason in the telemetry).
 enum class CommandRejection : std::uint8_t { none, non_finite, unknown_action, unknown_field, bad_prompt, queue_full };
 

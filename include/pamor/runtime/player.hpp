@@ -34,6 +34,7 @@
 #include <memory>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "pamor/affect/cues.hpp"
 #include "pamor/affect/va_labeller.hpp"
@@ -86,6 +87,30 @@ template <class Preset> class Player {
     if (ports_open_ == kMaxCommandPorts) throw Error("player: at most " + std::to_string(kMaxCommandPorts) + " command ports");
     CommandQueue& q = (*queues_)[ports_open_++];
     return CommandPort(&q, &dropped_);
+  }
+
+  /// Tells `observer` of every command applied from now on (before start(); null: nobody).
+  void observe_commands(CommandObserver* observer) {
+    if (started_) throw Error("player: observe commands before start()");
+    observer_ = observer;
+  }
+
+  /// Plays back recorded commands, each applied at its step, instead of the command ports' (whose
+  /// commands are then counted as dropped). Before start(); `script` in the order it was applied.
+  /// `starts` (by increasing primitive) places the primitives that end a hold at the frames where
+  /// the recording played them, so that the stream holds exactly as long as it did then.
+  void replay_commands(std::vector<AppliedCommand> script, std::vector<PrimitiveStart> starts = {}) {
+    if (started_) throw Error("player: give the replayed commands before start()");
+    for (std::size_t i = 1; i < script.size(); ++i)
+      if (script[i].step < script[i - 1].step) throw Error("player: replayed commands out of step order");
+    for (const AppliedCommand& c : script)
+      if (c.step == 0 || validate(c.command) != CommandRejection::none)
+        throw Error("player: a replayed command at step " + std::to_string(c.step) + " is not one a player applies");
+    for (std::size_t i = 1; i < starts.size(); ++i)
+      if (starts[i].primitive <= starts[i - 1].primitive) throw Error("player: replayed primitive starts out of order");
+    script_ = std::move(script);
+    starts_ = std::move(starts);
+    replaying_ = true;
   }
 
   /// Generates the first primitive from the standing pose at the origin (on this thread) and starts
@@ -252,6 +277,7 @@ template <class Preset> class Player {
       return;
     }
     if (hold_ == Hold::stopped) return;  // nothing after a stop
+    if (replaying_ && hold_ != Hold::none && slot.restart && sequence_ < recorded_start(motions_taken_)) return;
     const bool was_holding = hold_ != Hold::none;
     if (slot.restart || knots_ == 0) {
       // Afresh: the new motion's knots only, entered with a fade from the pose the stream is at.
@@ -272,10 +298,18 @@ template <class Preset> class Player {
       }
     }
     hold_ = Hold::none;
+    ++motions_taken_;
     pending_[pending_count_ < pending_.size() ? pending_count_++ : pending_.size() - 1] = {slot.telemetry, knots_ - std::int64_t(model::kFutureFrames)};
     last_ms_ = slot.telemetry.generation_ms;
     max_ms_ = std::max(max_ms_, last_ms_);
     release(slot);
+  }
+
+  /// The frame where the recording started primitive p (0: not recorded). Binary search, no allocation.
+  std::uint64_t recorded_start(std::uint64_t p) const noexcept {
+    const auto it = std::lower_bound(starts_.begin(), starts_.end(), p,
+                                     [](const PrimitiveStart& s, std::uint64_t x) { return s.primitive < x; });
+    return it != starts_.end() && it->primitive == p ? it->first_frame : 0;
   }
 
   void release(Slot& slot) noexcept {
@@ -379,43 +413,51 @@ template <class Preset> class Player {
   };
 
   /// Every queued command, in port order then arrival order; invalid ones are counted and dropped.
+  /// When replaying: the script's commands up to this step instead, and the ports' are dropped.
   Action drain_commands() {
     Action a;
     Command c;
     for (std::size_t i = 0; i < ports_open_; ++i) {
       while ((*queues_)[i].pop(c)) {
-        if (validate(c) != CommandRejection::none) {
-          rejected_.fetch_add(1, std::memory_order_relaxed);
-          continue;
-        }
-        if (c.fields & kSetPrompt) {
-          try {
-            gen_->set_prompt(std::string(c.prompt.data()));
-          } catch (const std::exception&) {  // strict prompts: words outside the vocabulary
-            rejected_.fetch_add(1, std::memory_order_relaxed);
-            continue;  // refused whole: none of its other fields or its action is applied
-          }
-        }
-        if (c.fields & kSetValence) gen_->set_valence(c.valence);
-        if (c.fields & kSetArousal) gen_->set_arousal(c.arousal);
-        if (c.fields & kSetGuidance) {
-          diffusion::Guidance g = gen_->guidance();
-          g.text = std::min(std::max(c.guidance[0], 0.0f), 20.0f);
-          g.valence = std::min(std::max(c.guidance[1], 0.0f), 20.0f);
-          g.arousal = std::min(std::max(c.guidance[2], 0.0f), 20.0f);
-          gen_->set_guidance(g);
-        }
-        a.hold |= c.action == CommandAction::hold;
-        a.resume |= c.action == CommandAction::resume;
-        a.reset |= c.action == CommandAction::reset;
-        a.stop |= c.action == CommandAction::stop;
-        if (c.action == CommandAction::resume) a.hold = false;
-        ++commands_;
-        last_utime_ = c.utime;
-        applied_.fetch_add(1, std::memory_order_relaxed);
+        if (replaying_) dropped_.fetch_add(1, std::memory_order_relaxed);
+        else apply(c, a);
       }
     }
+    while (replaying_ && script_next_ < script_.size() && script_[script_next_].step <= written_) apply(script_[script_next_++].command, a);
     return a;
+  }
+
+  void apply(const Command& c, Action& a) {
+    if (validate(c) != CommandRejection::none) {
+      rejected_.fetch_add(1, std::memory_order_relaxed);
+      return;
+    }
+    if (c.fields & kSetPrompt) {
+      try {
+        gen_->set_prompt(std::string(c.prompt.data()));
+      } catch (const std::exception&) {  // strict prompts: words outside the vocabulary
+        rejected_.fetch_add(1, std::memory_order_relaxed);
+        return;  // refused whole: none of its other fields or its action is applied
+      }
+    }
+    if (c.fields & kSetValence) gen_->set_valence(c.valence);
+    if (c.fields & kSetArousal) gen_->set_arousal(c.arousal);
+    if (c.fields & kSetGuidance) {
+      diffusion::Guidance g = gen_->guidance();
+      g.text = std::min(std::max(c.guidance[0], 0.0f), 20.0f);
+      g.valence = std::min(std::max(c.guidance[1], 0.0f), 20.0f);
+      g.arousal = std::min(std::max(c.guidance[2], 0.0f), 20.0f);
+      gen_->set_guidance(g);
+    }
+    a.hold |= c.action == CommandAction::hold;
+    a.resume |= c.action == CommandAction::resume;
+    a.reset |= c.action == CommandAction::reset;
+    a.stop |= c.action == CommandAction::stop;
+    if (c.action == CommandAction::resume) a.hold = false;
+    ++commands_;
+    last_utime_ = c.utime;
+    applied_.fetch_add(1, std::memory_order_relaxed);
+    if (observer_) observer_->on_applied(AppliedCommand{written_, c});
   }
 
   void emit_marker(Slot& slot, SlotKind kind) noexcept {
@@ -496,6 +538,11 @@ template <class Preset> class Player {
   std::uint64_t written_ = 0, commands_ = 0, last_utime_ = 0;
   RobotPose<float> last_pose_[2], before_last_;
   G1Kinematics<double> fk_;
+  CommandObserver* observer_ = nullptr;
+  std::vector<AppliedCommand> script_;
+  std::vector<PrimitiveStart> starts_;  // read by the control thread; fixed before start()
+  std::size_t script_next_ = 0;
+  bool replaying_ = false;
 
   // Control thread.
   std::array<Knot, kRing> ring_{};
@@ -504,6 +551,7 @@ template <class Preset> class Player {
   double pos_base_ = 1.0, played_ = 0.0;  // where the playhead was when it last (re)started; of the frame just emitted
   std::uint64_t ticks_ = 0;               // ticks played since then
   std::uint64_t adopted_ = 0, sequence_ = 0, misses_ = 0, non_finite_ = 0;
+  std::uint64_t motions_taken_ = 0;  // motion slots adopted (markers not counted): PrimitiveStart::primitive
   Hold hold_ = Hold::none;
   MovingPose current_, hold_from_;
   float hold_t_ = 0.0f;
