@@ -63,6 +63,14 @@ if(PAMOR_BUILD_TESTS)
         COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/record_replay.sh $<TARGET_FILE:pamor> ${PAMOR_LCM_LOGGER}
                 ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_BINARY_DIR}/record_replay)
       set_tests_properties(lcm_record_replay PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 180 LABELS lcm)
+      # 10,000 hostile command messages a second against serve: the stream does not notice.
+      add_executable(lcm_flood tests/lcm_flood.cpp)
+      target_link_libraries(lcm_flood PRIVATE pamor::lcm)
+      pamor_target_warnings(lcm_flood)
+      add_test(NAME lcm_flood
+        COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/flood.sh $<TARGET_FILE:pamor> $<TARGET_FILE:lcm_flood>
+                ${PAMOR_LCM_LOGGER} ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_BINARY_DIR}/flood)
+      set_tests_properties(lcm_flood PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS lcm)
     endif()
   endif()
 endif()

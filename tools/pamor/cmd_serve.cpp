@@ -272,10 +272,11 @@ template <class Preset> int run_serve(const Args& args, const ServeSettings& s) 
   std::string record_error;
   const bool recorded = !recorder || recorder->finish(last.primitives, printed.lost(), record_error);
 
-  std::printf("stopped (%s): %llu frames, %llu primitives, %llu deadline misses; commands %llu applied, %llu rejected, %llu dropped; "
-              "LCM messages %llu received, %llu bad\n",
+  std::printf("stopped (%s): %llu frames, %llu primitives, %llu deadline misses, %llu non-finite frames replaced; commands %llu applied, "
+              "%llu rejected, %llu dropped; LCM messages %llu received, %llu bad\n",
               g_stop.load() ? "signal" : player->finished() ? "stop command" : "duration", (unsigned long long)emitted,
-              (unsigned long long)last.primitives, (unsigned long long)last.deadline_misses, (unsigned long long)last.commands_applied,
+              (unsigned long long)last.primitives, (unsigned long long)last.deadline_misses,
+              (unsigned long long)player->non_finite_frames(), (unsigned long long)last.commands_applied,
               (unsigned long long)last.commands_rejected, (unsigned long long)last.commands_dropped,
               (unsigned long long)receiver.received(),
               (unsigned long long)(receiver.dropped_total() - receiver.dropped(lcm::CommandDecodeError::queue_full)));

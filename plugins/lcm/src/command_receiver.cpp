@@ -3,6 +3,7 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <chrono>
 #include <cstdio>
 
 #include "pamor/util/error.hpp"
@@ -60,8 +61,22 @@ void LcmCommandReceiver::on_message(const ::lcm::ReceiveBuffer* rbuf, const std:
     why = CommandDecodeError::queue_full;
   }
   dropped_[std::size_t(why)].fetch_add(1, std::memory_order_relaxed);
-  std::fprintf(stderr, "pamor lcm: dropped a message on %s (%u bytes): %s\n", channel.c_str(), unsigned(rbuf->data_size),
-               reason_text(why));
+  // At most kLinesPerSecond lines a second: a flooding sender must not turn stderr (a terminal, a
+  // journal) into the bottleneck. The rest are counted and summed up in the next second's first line.
+  const auto now = std::chrono::steady_clock::now();
+  if (now - line_second_ >= std::chrono::seconds(1)) {
+    if (lines_suppressed_ > 0)
+      std::fprintf(stderr, "pamor lcm: ... and %llu more dropped messages on %s in the last second(s), not shown\n",
+                   (unsigned long long)lines_suppressed_, channel.c_str());
+    line_second_ = now, lines_this_second_ = 0, lines_suppressed_ = 0;
+  }
+  if (lines_this_second_ < kLinesPerSecond) {
+    ++lines_this_second_;
+    std::fprintf(stderr, "pamor lcm: dropped a message on %s (%u bytes): %s\n", channel.c_str(), unsigned(rbuf->data_size),
+                 reason_text(why));
+  } else {
+    ++lines_suppressed_;
+  }
 }
 
 }  // namespace pamor::lcm

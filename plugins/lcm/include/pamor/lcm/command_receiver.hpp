@@ -7,6 +7,7 @@
 
 #include <array>
 #include <atomic>
+#include <chrono>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -58,6 +59,11 @@ class LcmCommandReceiver {
   std::string channel_;
   ::lcm::Subscription* subscription_ = nullptr;
   std::thread thread_;
+  // The stderr rate limit (receiving thread only).
+  static constexpr unsigned kLinesPerSecond = 5;
+  std::chrono::steady_clock::time_point line_second_{};
+  unsigned lines_this_second_ = 0;
+  std::uint64_t lines_suppressed_ = 0;
   std::atomic<bool> stop_{false};
   std::atomic<std::uint64_t> received_{0}, accepted_{0};
   std::array<std::atomic<std::uint64_t>, kCommandDecodeErrors> dropped_{};
