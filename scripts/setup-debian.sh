@@ -8,7 +8,8 @@ declare -A GROUP=(
   # libmujoco-dev for the plugin; EGL (or OSMesa), Mesa's software GL and libpng for its offscreen renderer;
   # ffmpeg for the user study's stimulus videos (pamor study make)
   [mujoco]="libmujoco-dev libegl-dev libegl-mesa0 libopengl-dev libgl1-mesa-dri libgles-dev libosmesa6-dev libpng-dev ffmpeg"
-  [lcm]="liblcm-dev liblcm-bin"
+  # faketime for the test that steps serve's wall clock
+  [lcm]="liblcm-dev liblcm-bin faketime"
   # CycloneDDS 0.10.2 (the version unitree_sdk2 uses), C API and idlc, for the G1 bridge; iproute2 for its netns tests
   [dds]="cyclonedds-dev cyclonedds-tools iproute2"
   # Boost.Beast / Asio (header-only) for the web view's server; Chromium for its browser test (which also needs

@@ -71,6 +71,11 @@ if(PAMOR_BUILD_TESTS)
         COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/flood.sh $<TARGET_FILE:pamor> $<TARGET_FILE:lcm_flood>
                 ${PAMOR_LCM_LOGGER} ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_BINARY_DIR}/flood)
       set_tests_properties(lcm_flood PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS lcm)
+      # The wall clock stepped an hour forward and back under serve: the stream does not notice.
+      add_test(NAME lcm_clock_jump
+        COMMAND sh ${PAMOR_NETNS} sh ${CMAKE_CURRENT_SOURCE_DIR}/tests/clock_jump.sh $<TARGET_FILE:pamor> ${PAMOR_LCM_LOGGER}
+                ${PROJECT_SOURCE_DIR}/weights/pamor-small ${CMAKE_CURRENT_BINARY_DIR}/clock_jump)
+      set_tests_properties(lcm_clock_jump PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 120 LABELS lcm)
     endif()
   endif()
 endif()

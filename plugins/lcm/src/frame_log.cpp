@@ -4,6 +4,9 @@
 #include <lcm/lcm-cpp.hpp>
 
 #include <cstdio>
+#include <vector>
+#include <cmath>
+#include <algorithm>
 #include <memory>
 
 #include "pamor/util/error.hpp"
@@ -99,8 +102,33 @@ double measured_rate(const FrameLog& log) noexcept {
   if (log.frames.size() < 2) return 0.0;
   const pamor::frame_t& a = log.frames.front();
   const pamor::frame_t& b = log.frames.back();
-  if (b.utime <= a.utime) return 0.0;
-  return double(b.sequence - a.sequence) * 1e6 / double(b.utime - a.utime);
+  if (b.utime > a.utime) {
+    const double overall = double(b.sequence - a.sequence) * 1e6 / double(b.utime - a.utime);
+    // The sender's wall clock may have been stepped (NTP): then the span misleads. The median
+    // interval of consecutive frames does not; where the two disagree by more than 1 %, use it.
+    std::vector<double> steps;
+    try {
+      steps.reserve(log.frames.size() - 1);
+    } catch (...) {
+      return overall;
+    }
+    for (std::size_t i = 1; i < log.frames.size(); ++i) {
+      const std::int64_t ds = log.frames[i].sequence - log.frames[i - 1].sequence, du = log.frames[i].utime - log.frames[i - 1].utime;
+      if (ds == 1 && du > 0) steps.push_back(double(du));
+    }
+    if (steps.empty()) return overall;
+    std::nth_element(steps.begin(), steps.begin() + std::ptrdiff_t(steps.size() / 2), steps.end());
+    const double median = 1e6 / steps[steps.size() / 2];
+    return std::abs(median - overall) > 0.01 * median ? median : overall;
+  }
+  std::vector<double> steps;  // no time passed overall (a clock stepped back): the median interval alone
+  for (std::size_t i = 1; i < log.frames.size(); ++i) {
+    const std::int64_t ds = log.frames[i].sequence - log.frames[i - 1].sequence, du = log.frames[i].utime - log.frames[i - 1].utime;
+    if (ds == 1 && du > 0) steps.push_back(double(du));
+  }
+  if (steps.empty()) return 0.0;
+  std::nth_element(steps.begin(), steps.begin() + std::ptrdiff_t(steps.size() / 2), steps.end());
+  return 1e6 / steps[steps.size() / 2];
 }
 
 Pose pose_of(const pamor::frame_t& f) {

@@ -30,8 +30,9 @@ struct FrameLog {
 /// event or has bytes between events.
 FrameLog read_frame_log(const std::string& path, const std::string& channel);
 
-/// Frames per second measured from the frames' utime: (sequence span) / (utime span). 0 when
-/// there are fewer than two frames or no time passed.
+/// Frames per second measured from the frames' utime: (sequence span) / (utime span), or the median
+/// interval of consecutive frames where the two differ by more than 1 % (the sender's wall clock
+/// was stepped during the log). 0 when there are fewer than two frames or no time passed.
 double measured_rate(const FrameLog& log) noexcept;
 
 /// The pose a frame carries (root position, quaternion x, y, z, w, joint angles).
