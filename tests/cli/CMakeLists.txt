@@ -24,3 +24,11 @@ if(TARGET pamor)
   endif()
   add_dependencies(test_study pamor)
 endif()
+
+# A full disk while writing outputs: a clear error, no truncated or partial file (a private mount
+# namespace with a tiny tmpfs; skipped where one cannot be made).
+if(TARGET pamor)
+  add_test(NAME cli_full_disk COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/full_disk.sh $<TARGET_FILE:pamor>
+           ${PROJECT_SOURCE_DIR}/weights/pamor-small ${PROJECT_SOURCE_DIR}/assets/motions/g1-moves/B_HandsUp.csv)
+  set_tests_properties(cli_full_disk PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+endif()

@@ -70,7 +70,11 @@ class CommandRecorder final : public runtime::CommandObserver {
     out_ = std::fopen(tmp_.c_str(), "wb");
     if (!out_) throw Error(tmp_ + ": cannot open for writing");
     put(runtime::command_log_header_line(h));
-    if (failed_) throw Error(tmp_ + ": write failed");
+    if (failed_) {  // the destructor does not run for a constructor that throws
+      std::fclose(out_);
+      std::remove(tmp_.c_str());
+      throw Error(tmp_ + ": write failed (" + error_ + ")");
+    }
   }
   ~CommandRecorder() {
     if (out_) std::fclose(out_);

@@ -286,7 +286,7 @@ inline std::vector<CommandSpec> make_table() {
                "store a model's Linear weights in bf16 or int8 (per-row scales); the rest is copied",
                {{"--model", "DIR", "a model folder (checked against its manifest first)"},
                 {"--precision", "P", "bf16 (round to nearest even) or int8 (symmetric, one fp32 scale per output row)"},
-                {"--out", "DIR2", "the new folder, with a manifest listing the new files' SHA-256"}},
+                {"--out", "DIR2", "the new folder (must not exist; written whole or not at all), with a manifest listing the new\nfiles' SHA-256"}},
                ""});
 
   t.push_back({"retarget",

@@ -3,6 +3,7 @@
 // narrow weights directly and accumulates in fp32.
 #pragma once
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -45,9 +46,22 @@ inline std::size_t quantize_file(const io::SafeTensors& in, const std::string& o
   return converted;
 }
 
-/// Writes `out_dir` (created if needed) from the model folder `in_dir`. Returns the number of
-/// weight matrices converted.
-inline std::size_t quantize_model_folder(const std::string& in_dir, const std::string& out_dir, Precision p) {
+/// Writes the new folder `final_dir` (which must not exist) from the model folder `in_dir`, whole or
+/// not at all: into `final_dir`.partial, renamed at the end, removed on any failure (a full disk
+/// included). Returns the number of weight matrices converted.
+inline std::size_t quantize_model_folder(const std::string& in_dir, const std::string& final_dir, Precision p) {
+  std::error_code ec;
+  if (std::filesystem::exists(final_dir, ec)) throw Error(final_dir + ": already exists (quantize writes a new folder)");
+  const std::string out_dir = final_dir + ".partial";
+  std::filesystem::remove_all(out_dir, ec);
+  struct Cleanup {
+    std::string dir;
+    bool keep = false;
+    ~Cleanup() {
+      std::error_code e;
+      if (!keep) std::filesystem::remove_all(dir, e);
+    }
+  } cleanup{out_dir};
   const model::ModelFolder folder = model::ModelFolder::open(in_dir, true);  // refuses damaged input
   std::ifstream mf(in_dir + "/manifest.json", std::ios::binary);
   std::stringstream text;
@@ -87,6 +101,9 @@ inline std::size_t quantize_model_folder(const std::string& in_dir, const std::s
     w.stream() << merges.rdbuf();
     w.commit();
   }
+  std::filesystem::rename(out_dir, final_dir, ec);
+  if (ec) throw Error(final_dir + ": cannot move the finished folder into place (" + ec.message() + ")");
+  cleanup.keep = true;
   return converted;
 }
 
