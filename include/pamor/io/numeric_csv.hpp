@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
+#include <istream>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -63,9 +64,9 @@ inline bool parse_number(std::string_view field, double& out) {
 
 /// Reads a CSV of numbers. `expected_cols` = 0 accepts any (constant) column count. Blank lines
 /// are skipped. Errors: "<path>:<line>: <what>".
-inline NumericTable read_numeric_csv(const std::string& path, std::size_t expected_cols, CsvHeader header_mode) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw Error(path + ": cannot open for reading");
+/// The same from a stream; `path` names it in errors.
+inline NumericTable read_numeric_csv(std::istream& in, const std::string& path, std::size_t expected_cols,
+                                     CsvHeader header_mode) {
   NumericTable t;
   t.cols = expected_cols;
   std::string line;
@@ -99,6 +100,12 @@ inline NumericTable read_numeric_csv(const std::string& path, std::size_t expect
   if (in.bad()) throw Error(path + ": read error");
   if (header_pending) throw Error(path + ": empty file (expected a header line)");
   return t;
+}
+
+inline NumericTable read_numeric_csv(const std::string& path, std::size_t expected_cols, CsvHeader header_mode) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open for reading");
+  return read_numeric_csv(in, path, expected_cols, header_mode);
 }
 
 /// Writes to a temporary file beside `path` and renames it into place on commit(), so readers

@@ -2,6 +2,8 @@
 // quaternion x y z w, 29 joint angles (rad) in Unitree's order. The file carries no rate.
 #pragma once
 
+#include <fstream>
+#include <istream>
 #include <string>
 
 #include "pamor/io/numeric_csv.hpp"
@@ -12,9 +14,10 @@ namespace pamor {
 inline constexpr std::size_t kMotionCsvColumns = 7 + g1::kNumJoints;
 
 /// Reads a motion CSV; the quaternion of each row is normalised (a zero quaternion is an error).
-inline Motion read_motion_csv(const std::string& path, double fps) {
+/// From a stream (`path` names it in errors); the file form below opens `path` and reads it here.
+inline Motion read_motion_csv(std::istream& in, const std::string& path, double fps) {
   if (!(fps > 0.0) || !std::isfinite(fps)) throw Error(path + ": the frame rate must be positive, got " + format_number(fps));
-  const NumericTable t = read_numeric_csv(path, kMotionCsvColumns, CsvHeader::kNone);
+  const NumericTable t = read_numeric_csv(in, path, kMotionCsvColumns, CsvHeader::kNone);
   Motion m;
   m.fps = fps;
   m.frames.resize(t.rows());
@@ -28,6 +31,13 @@ inline Motion read_motion_csv(const std::string& path, double fps) {
     for (std::size_t j = 0; j < g1::kNumJoints; ++j) p.q[j] = v[7 + j];
   }
   return m;
+}
+
+inline Motion read_motion_csv(const std::string& path, double fps) {
+  if (!(fps > 0.0) || !std::isfinite(fps)) throw Error(path + ": the frame rate must be positive, got " + format_number(fps));
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot open for reading");
+  return read_motion_csv(in, path, fps);
 }
 
 inline void write_motion_csv(const std::string& path, const Motion& m) {
