@@ -3,6 +3,8 @@
 
 #include <lcm/lcm-cpp.hpp>
 
+#include <algorithm>
+#include <cstdint>
 #include <cstdio>
 #include <memory>
 
@@ -42,10 +44,67 @@ bool has_hash(const ::lcm::LogEvent& e, std::int64_t hash) {
   return v == static_cast<std::uint64_t>(hash);
 }
 
+// lcm-gen's C++ decoder takes a string's length as given: 0 or less makes it call
+// std::string::assign with length - 1 (a std::length_error, or signed overflow at INT32_MIN). The
+// two strings end status_t; their lengths are checked here before that decoder runs (each empty
+// string costs 4 + 1 bytes, so the fixed fields take the rest of an empty message's size).
+bool status_strings_fit(const ::lcm::LogEvent& e) {
+  static const long fixed = long(pamor::status_t{}.getEncodedSize()) - 2 * 5;
+  const auto* p = static_cast<const unsigned char*>(e.data);
+  long pos = fixed;
+  for (int i = 0; i < 2; ++i) {
+    if (long(e.datalen) - pos < 4) return false;
+    const auto len = static_cast<std::int32_t>((std::uint32_t(p[pos]) << 24) | (std::uint32_t(p[pos + 1]) << 16) |
+                                               (std::uint32_t(p[pos + 2]) << 8) | std::uint32_t(p[pos + 3]));
+    pos += 4;
+    if (len < 1 || len > long(e.datalen) - pos) return false;
+    pos += len;
+  }
+  return true;
+}
+
+// Walks the event headers before LCM's reader sees the file. That reader allocates whatever data
+// length a header declares and, where a file does not start with the sync word, searches forward
+// for one: a few hostile bytes could make it allocate gigabytes. Here every event must start where
+// the one before ended, with the sync word, and fit in the file; LCM's reader then only ever
+// allocates lengths the file holds. The messages are those of the checks in read_frame_log (an
+// event not followed by a sync word is not complete, as LCM's reader has it).
+void check_event_framing(const std::string& path, long size) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (f == nullptr) throw Error(path + ": cannot open for reading");
+  const std::unique_ptr<std::FILE, int (*)(std::FILE*)> close(f, &std::fclose);
+  auto be32 = [](const unsigned char* b) {
+    return (std::uint32_t(b[0]) << 24) | (std::uint32_t(b[1]) << 16) | (std::uint32_t(b[2]) << 8) | std::uint32_t(b[3]);
+  };
+  auto corrupt = [&](long from, std::uint64_t complete) {
+    return Error(path + ": truncated or corrupt LCM log: the " + std::to_string(size - from) + " bytes from byte " +
+                 std::to_string(from) + " (after " + std::to_string(complete) + " complete events) are not a complete event");
+  };
+  long pos = 0, previous = 0;
+  std::uint64_t events = 0;
+  while (pos < size) {
+    unsigned char h[kEventHeaderBytes] = {};
+    const std::size_t want = std::size_t(std::min<long>(size - pos, kEventHeaderBytes));
+    const std::size_t got = std::fseek(f, pos, SEEK_SET) == 0 ? std::fread(h, 1, want, f) : 0;
+    if (got < 4 || be32(h) != 0xEDA1DA01u) {
+      if (events == 0) throw Error(path + ": not an LCM log (it does not start with LCM's sync word 0xEDA1DA01)");
+      throw corrupt(previous, events - 1);  // the event before has no sync word after it
+    }
+    if (got < sizeof h) throw corrupt(pos, events);
+    const std::uint32_t channel = be32(h + 20), data = be32(h + 24);
+    if (channel > 0x7fffffffu || data > 0x7fffffffu || std::uint64_t(channel) + data > std::uint64_t(size - pos - kEventHeaderBytes))
+      throw corrupt(pos, events);
+    previous = pos;
+    pos += kEventHeaderBytes + long(channel) + long(data);
+    ++events;
+  }
+}
+
 }  // namespace
 
 FrameLog read_frame_log(const std::string& path, const std::string& channel) {
   const long size = file_size(path);
+  check_event_framing(path, size);
   ::lcm::LogFile file(path, "r");
   if (!file.good()) throw Error(path + ": cannot open as an LCM log");
   FrameLog log;
@@ -64,7 +123,7 @@ FrameLog read_frame_log(const std::string& path, const std::string& channel) {
                   " stray bytes before the event ending at byte " + std::to_string(pos));
     end_of_last = pos;
     ++log.events;
-    if (has_hash(*e, pamor::status_t::getHash())) {
+    if (has_hash(*e, pamor::status_t::getHash()) && status_strings_fit(*e)) {
       pamor::status_t s;
       if (s.decode(e->data, 0, e->datalen) == e->datalen) log.status_rate_hz = s.rate_hz;
     }
@@ -100,7 +159,8 @@ double measured_rate(const FrameLog& log) noexcept {
   const pamor::frame_t& a = log.frames.front();
   const pamor::frame_t& b = log.frames.back();
   if (b.utime <= a.utime) return 0.0;
-  return double(b.sequence - a.sequence) * 1e6 / double(b.utime - a.utime);
+  // In double: the spans of arbitrary int64 stamps in a log need not fit in an int64.
+  return (double(b.sequence) - double(a.sequence)) * 1e6 / (double(b.utime) - double(a.utime));
 }
 
 Pose pose_of(const pamor::frame_t& f) {

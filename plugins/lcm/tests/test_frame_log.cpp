@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -139,3 +140,55 @@ TEST(lcm_frame_log, an_empty_log_has_no_frames) {
 }
 
 }  // namespace
+
+// Found by fuzzing (fuzz/regressions/lcm_log): LCM's own reader allocates whatever data length an
+// event header declares; a 1 KB file declaring 180 MB is refused before that reader runs (the
+// allocation itself is what the replay of fuzz/regressions/lcm_log checks, under AddressSanitizer's
+// allocation limit; here, the message).
+TEST(lcm_frame_log, a_data_length_beyond_the_file_is_refused_before_reading) {
+  const std::string path = write_sample("huge.lcmlog");
+  std::vector<char> bytes = read_all(path);
+  // The first event's data length (bytes 24..27 of its header, big-endian) set to 0x0B000000.
+  bytes[24] = 0x0B;
+  bytes[25] = bytes[26] = bytes[27] = 0;
+  write_all(path, bytes);
+  const std::string e = error_of(path);
+  EXPECT_NE(e.find("truncated or corrupt LCM log: the " + std::to_string(bytes.size()) + " bytes from byte 0 (after 0 complete events)"),
+            std::string::npos)
+      << e;
+}
+
+// Found by fuzzing: lcm-gen's decoder turns a string length of 0 into std::string::assign(p, -1).
+// Such a status_t is not read (the rate stays unknown); the frames around it still are.
+TEST(lcm_frame_log, a_status_with_a_zero_string_length_is_skipped) {
+  const std::string path = temp_path("status0.lcmlog");
+  {
+    ::lcm::LogFile log(path, "w");
+    pamor::status_t s{};
+    s.rate_hz = 50.0;
+    s.model = "m";
+    write_event(log, "PAMOR_STATUS", s, 1);
+    write_event(log, "PAMOR_FRAME", frame(0), 2);
+  }
+  std::vector<char> bytes = read_all(path);
+  // The status event: 28 header bytes, the 12-byte channel, then the message; its model string's
+  // length (4 bytes before "m\0") set to 0.
+  const std::size_t model_len = 28 + 12 + std::size_t(pamor::status_t{}.getEncodedSize()) - 10;
+  ASSERT_EQ(bytes[model_len + 3], 2);  // "m" and its NUL
+  bytes[model_len + 3] = 0;
+  write_all(path, bytes);
+  const pl::FrameLog log = pl::read_frame_log(path, "PAMOR_FRAME");
+  EXPECT_EQ(log.events, 2u);
+  EXPECT_EQ(log.frames.size(), 1u);
+  EXPECT_EQ(log.status_rate_hz, 0.0);
+}
+
+// Found by fuzzing: the rate of frames whose time stamps span more than an int64 holds.
+TEST(lcm_frame_log, the_rate_of_extreme_time_stamps_does_not_overflow) {
+  pl::FrameLog log;
+  log.frames = {frame(0), frame(1)};
+  log.frames[0].utime = std::numeric_limits<std::int64_t>::min();
+  log.frames[1].utime = std::numeric_limits<std::int64_t>::max();
+  EXPECT_GT(pl::measured_rate(log), 0.0);
+  EXPECT_LT(pl::measured_rate(log), 1e-12);
+}
