@@ -16,6 +16,9 @@ pamor_add_python_test(NAME model_presets_match_config  # standard library only
   COMMAND ${PAMOR_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/check_presets.py $<TARGET_FILE:print_presets>)
 set_tests_properties(model_presets_match_config PROPERTIES TIMEOUT 120 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
 
+# The names a manifest may give its components, on a folder the test makes (no PyTorch).
+pamor_add_test(test_model_folder test_model_folder.cpp)
+
 # Everything below needs the PyTorch reference (its golden vectors, or it runs it): without it,
 # each test is registered as skipped, with the reason.
 pamor_python_missing(_why ${PAMOR_PYTHON_REFERENCE_MODULES})

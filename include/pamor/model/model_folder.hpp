@@ -104,9 +104,12 @@ struct ModelFolder {
     auto load = [&](const json::Value& name_value, const std::string& what) {
       if (!name_value.is_string()) throw fail(what + " must be a file name");
       const std::string& name = name_value.as_string();
-      // Plain names inside the folder only.
-      if (name.empty() || name.find('/') != std::string::npos || name.find("..") != std::string::npos)
-        throw fail(what + " '" + name + "' is not a plain file name");
+      // Plain names inside the folder only: no separator, no "." or "..", and no control
+      // character (a NUL would end the name the system opens before the one the digest names).
+      const bool control = std::any_of(name.begin(), name.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20; });
+      if (name.empty() || name == "." || name.find('/') != std::string::npos || name.find("..") != std::string::npos ||
+          name.find('\\') != std::string::npos || control)
+        throw fail(what + " '" + printable(name) + "' is not a plain file name");
       const std::string path = dir + "/" + name;
       if (verify_digests) {
         const json::Value* d = digests ? digests->find(name) : nullptr;
@@ -142,6 +145,12 @@ struct ModelFolder {
   }
 
  private:
+  /// `s` with control characters as '?', for messages.
+  static std::string printable(std::string s) {
+    for (char& c : s)
+      if (static_cast<unsigned char>(c) < 0x20) c = '?';
+    return s;
+  }
   static std::string read_text(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(path + ": cannot open for reading");
