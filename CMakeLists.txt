@@ -11,6 +11,7 @@ option(PAMOR_WITH_MUJOCO "Build plugins/mujoco (needs libmujoco-dev)" ON)
 option(PAMOR_WITH_LCM "Build plugins/lcm (needs liblcm-dev)" ON)
 option(PAMOR_WITH_DDS "Build plugins/dds (needs CycloneDDS)" ON)
 option(PAMOR_WITH_WEB "Build plugins/web, the live web view (needs Boost.Beast: libboost-dev)" ON)
+option(PAMOR_BUILD_FUZZERS "Build the libFuzzer harnesses in fuzz/ (Clang only; scripts/fuzz.sh runs them)" OFF)
 option(PAMOR_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 set(PAMOR_SANITIZE "" CACHE STRING "Sanitizers for tests and tools, e.g. address,undefined")
 option(PAMOR_STATIC "Link executables fully static (Jetson deployment from a newer glibc)" OFF)
@@ -30,6 +31,9 @@ include(PamorWarnings)
 include(PamorSimd)       # PAMOR_NATIVE, pamor_target_simd()
 include(PamorCpuVariants)  # PAMOR_CPU_DISPATCH: one pamor for every x86-64 CPU
 include(PamorPlugins)    # pamor_add_plugin(), pamor_skip_plugin(), what the package config reports
+if(PAMOR_BUILD_FUZZERS)
+  include(PamorFuzzing)  # Clang check; libFuzzer instrumentation and sanitizers for everything
+endif()
 
 # `cmake --install` before `cmake --build`: stop with a message before anything is copied, rather
 # than fail half-way (the core's headers installed, then no plugin library to copy). First among
@@ -97,6 +101,12 @@ endif()
 
 if(PAMOR_BUILD_TESTS)
   add_subdirectory(tests)
+endif()
+
+# The fuzz harnesses: libFuzzer programs with PAMOR_BUILD_FUZZERS, and with the tests their replay
+# of fuzz/corpus and fuzz/regressions (ctest fuzz_replay_<target>).
+if(PAMOR_BUILD_TESTS OR PAMOR_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(PAMOR_BUILD_BENCHMARKS)
