@@ -3,10 +3,15 @@
 #   PAMOR_BUILD_FUZZERS=ON (Clang): fuzz_<target>, a libFuzzer program (scripts/fuzz.sh runs them);
 #   PAMOR_BUILD_TESTS=ON (any compiler, the build's sanitizers): fuzz_replay_<target>, the harness
 #     with replay_main.cpp, registered with ctest as fuzz_replay_<target>: every file of
-#     corpus/<target>/ and regressions/<target>/ once.
+#     corpus/<target>/ and regressions/<target>/ once. They count as the test topic "fuzz": a build
+#     limited by PAMOR_TEST_TOPICS to other topics leaves them out.
 # Harnesses of a plugin's decoders are added only where that plugin is built (PAMOR_WITH_<PLUGIN>).
 
 set(PAMOR_FUZZ_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(PAMOR_FUZZ_REPLAY OFF)
+if(PAMOR_BUILD_TESTS AND (NOT PAMOR_TEST_TOPICS OR "fuzz" IN_LIST PAMOR_TEST_TOPICS))
+  set(PAMOR_FUZZ_REPLAY ON)
+endif()
 
 function(pamor_add_fuzz_target name)
   cmake_parse_arguments(PARSE_ARGV 1 ARG "" "" "LIBRARIES;INCLUDES;DEFINITIONS")
@@ -16,7 +21,7 @@ function(pamor_add_fuzz_target name)
     target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
     list(APPEND variants fuzz_${name})
   endif()
-  if(PAMOR_BUILD_TESTS)
+  if(PAMOR_FUZZ_REPLAY)
     add_executable(fuzz_replay_${name} fuzz_${name}.cpp replay_main.cpp)
     add_test(NAME fuzz_replay_${name}
       COMMAND fuzz_replay_${name} ${PAMOR_FUZZ_DIR}/corpus/${name} ${PAMOR_FUZZ_DIR}/regressions/${name})
