@@ -5,11 +5,14 @@
 # (replayed from then on by ctest's fuzz_replay_<target>). Prints per target the executions, the
 # coverage (cov: edges, ft: features, from libFuzzer's last stats line) and the findings.
 #
-#   scripts/fuzz.sh [--minutes N] [--jobs J] [TARGET...]     N: minutes per target (default 2)
+#   scripts/fuzz.sh [--minutes N] [--jobs J] [TARGET...]
+#     N: minutes per target (default 2; decimals allowed); J: build jobs (default 1); TARGET: the
+#     <target> of fuzz/fuzz_<target>.cpp (default: all built). Exit status 1 if anything was found.
 #
 # Limits on every input (docs/reliability.md, "Fuzzing"): at most 64 KiB (-max_len), 1 s each
 # (-timeout), no single allocation above 16 MB, 256 times the largest input (-malloc_limit_mb), and
-# 1 GB for the whole process (-rss_limit_mb). Environment: CXX/CC (default clang++-14/clang-14), FUZZ_ARGS (more libFuzzer flags).
+# 1 GB for the whole process (-rss_limit_mb). Environment: CXX / CC (default clang++-14 / clang-14),
+# FUZZ_ARGS (more libFuzzer flags), TMPDIR (scratch files; default /dev/shm).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 minutes=2
@@ -19,7 +22,7 @@ while [ $# -gt 0 ]; do
   case "$1" in
     --minutes) minutes="$2"; shift 2 ;;
     --jobs) jobs="$2"; shift 2 ;;
-    -h|--help) sed -n '2,13p' "$0"; exit 0 ;;
+    -h|--help) sed -n '/^set -euo/q;2,$p' "$0"; exit 0 ;;
     -*) echo "fuzz.sh: unknown option $1" >&2; exit 2 ;;
     *) targets+=("$1"); shift ;;
   esac
