@@ -58,7 +58,11 @@ cmake --build build-fuzz -j"$jobs" --target "${built[@]/#/fuzz_}"
 
 work=build-fuzz/runs
 mkdir -p "$work"
-export TMPDIR=${TMPDIR:-$( [ -d /dev/shm ] && echo /dev/shm || echo /tmp )}
+# Scratch files of the harnesses in a folder of this run's own (a harness that crashes cannot
+# remove its own), removed at the end.
+scratch=$(mktemp -d "${TMPDIR:-$( [ -d /dev/shm ] && echo /dev/shm || echo /tmp )}/pamor-fuzz.XXXXXX")
+trap 'rm -rf "$scratch"' EXIT
+export TMPDIR="$scratch"
 seconds=$(awk "BEGIN { printf \"%d\", $minutes * 60 }")
 summary=()
 status=0
