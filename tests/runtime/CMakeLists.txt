@@ -17,3 +17,8 @@ pamor_add_test(test_affect_loop test_affect_loop.cpp)
 pamor_add_test(test_executed_affect test_executed_affect.cpp)
 # The command log of serve --record / --replay: exact round trip, cut-short logs, refusals.
 pamor_add_test(test_command_log test_command_log.cpp)
+# The model folder rewritten under a running player: it plays on unchanged; a reload is refused.
+pamor_add_test(test_model_changed test_model_changed.cpp)
+target_compile_definitions(test_model_changed PRIVATE PAMOR_SHIPPED_MODEL="${PROJECT_SOURCE_DIR}/weights/pamor-small")
+target_include_directories(test_model_changed PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../motion)
+pamor_target_simd(test_model_changed)
