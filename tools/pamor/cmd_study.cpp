@@ -16,6 +16,7 @@
 #include "pamor/io/numeric_csv.hpp"
 #include "generate_command.hpp"
 #include "model_preset.hpp"
+#include "partial_folder.hpp"
 #include "study_score.hpp"
 #include "study_stimuli.hpp"
 #include "study_video.hpp"
@@ -163,20 +164,12 @@ template <class Preset> int run_study_make(const Args& args, const std::vector<s
   for (const study::Stimulus& s : stimuli) actions.push_back(s.action);
   generate_detail::check_prompts(*gen, actions, /*strict=*/true);  // a clip of an unknown word would mislead raters
 
-  const std::string tmp = out + ".partial";
+  PartialFolder folder(out, "study make");
+  const std::string& tmp = folder.path();
   std::error_code ec;
-  fs::remove_all(tmp, ec);
   fs::create_directories(tmp + "/clips", ec);
   if (!ec && video) fs::create_directories(tmp + "/videos", ec);
   if (ec) throw Error(tmp + ": cannot create (" + ec.message() + ")");
-  struct Cleanup {
-    std::string dir;
-    bool keep = false;
-    ~Cleanup() {
-      std::error_code e;
-      if (!keep) std::filesystem::remove_all(dir, e);
-    }
-  } cleanup{tmp};
 
   std::unique_ptr<study::VideoRenderer> renderer;
   if (video) renderer = std::make_unique<study::VideoRenderer>(*video);
@@ -254,9 +247,7 @@ template <class Preset> int run_study_make(const Args& args, const std::vector<s
   doc.emplace_back("neutral", json::Value::from_array(std::move(neutrals)));
   doc.emplace_back("sets", json::Value::from_array(std::move(sets)));
   write_file(tmp + "/stimuli.json", json::dump(json::Value::from_object(std::move(doc)), 1) + "\n");
-  fs::rename(tmp, out, ec);
-  if (ec) throw Error(out + ": cannot move the finished folder into place (" + ec.message() + ")");
-  cleanup.keep = true;
+  folder.commit();
   std::printf("pamor study make: %zu clips (%zu actions x 8 emotions + a neutral each) -> %s/stimuli.json\n", stimuli.size(),
               stimuli.size() / (study::kEmotions + 1), out.c_str());
   return 0;

@@ -7,13 +7,13 @@
 #include <fstream>
 #include <sstream>
 #include <string>
-#include <sys/stat.h>
 
 #include "pamor/io/json.hpp"
 #include "pamor/io/safetensors.hpp"
 #include "pamor/io/safetensors_writer.hpp"
 #include "pamor/model/model_folder.hpp"
 #include "pamor/util/sha256.hpp"
+#include "partial_folder.hpp"
 #include "weight_precision.hpp"
 
 namespace pamor::cli {
@@ -50,24 +50,13 @@ inline std::size_t quantize_file(const io::SafeTensors& in, const std::string& o
 /// not at all: into `final_dir`.partial, renamed at the end, removed on any failure (a full disk
 /// included). Returns the number of weight matrices converted.
 inline std::size_t quantize_model_folder(const std::string& in_dir, const std::string& final_dir, Precision p) {
-  std::error_code ec;
-  if (std::filesystem::exists(final_dir, ec)) throw Error(final_dir + ": already exists (quantize writes a new folder)");
-  const std::string out_dir = final_dir + ".partial";
-  std::filesystem::remove_all(out_dir, ec);
-  struct Cleanup {
-    std::string dir;
-    bool keep = false;
-    ~Cleanup() {
-      std::error_code e;
-      if (!keep) std::filesystem::remove_all(dir, e);
-    }
-  } cleanup{out_dir};
+  PartialFolder partial(final_dir, "quantize");
+  const std::string& out_dir = partial.path();
   const model::ModelFolder folder = model::ModelFolder::open(in_dir, true);  // refuses damaged input
   std::ifstream mf(in_dir + "/manifest.json", std::ios::binary);
   std::stringstream text;
   text << mf.rdbuf();
   json::Value manifest = json::parse(text.str(), in_dir + "/manifest.json");
-  if (::mkdir(out_dir.c_str(), 0755) != 0 && errno != EEXIST) throw Error(out_dir + ": cannot create the folder");
 
   std::size_t converted = 0;
   json::Value::Object digests;
@@ -101,9 +90,7 @@ inline std::size_t quantize_model_folder(const std::string& in_dir, const std::s
     w.stream() << merges.rdbuf();
     w.commit();
   }
-  std::filesystem::rename(out_dir, final_dir, ec);
-  if (ec) throw Error(final_dir + ": cannot move the finished folder into place (" + ec.message() + ")");
-  cleanup.keep = true;
+  partial.commit();
   return converted;
 }
 

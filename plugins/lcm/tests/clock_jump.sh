@@ -8,6 +8,7 @@
 #
 # Inside a private network namespace (scripts/netns.sh). usage: clock_jump.sh PAMOR LCM_LOGGER MODEL_DIR WORK_DIR
 set -u
+. "$(dirname "$0")/common.sh"
 PAMOR=$1 LOGGER=$2 MODEL=$3 WORK=$4
 fail() { echo "clock_jump: FAILED: $*"; [ -f "$WORK/serve.out" ] && grep -v '^primitive' "$WORK/serve.out" | sed 's/^/  serve| /' | tail -8; exit 1; }
 skip() { echo "clock_jump: skipped: $*"; exit 77; }
@@ -23,12 +24,7 @@ sleep 0.5
 FAKETIME_TIMESTAMP_FILE="$WORK/offset" FAKETIME_NO_CACHE=1 FAKETIME_DONT_FAKE_MONOTONIC=1 LD_PRELOAD="$FT" \
   "$PAMOR" serve --model "$MODEL" --transport lcm --lcm-url "$URL" --rate 50 --prompt walk --duration 6 >"$WORK/serve.out" 2>&1 &
 serve=$!
-i=0
-until grep -q '^primitive' "$WORK/serve.out" 2>/dev/null; do
-  kill -0 $serve 2>/dev/null || fail "serve exited before streaming"
-  i=$((i + 1)); [ $i -lt 600 ] || fail "no primitive within 60 s"
-  sleep 0.05
-done
+wait_streaming "$WORK/serve.out" $serve || fail "$why"
 t0=$(date +%s.%N)
 sleep 2
 echo "+3600" >"$WORK/offset"

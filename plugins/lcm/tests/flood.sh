@@ -8,6 +8,7 @@
 #
 # Inside a private network namespace (scripts/netns.sh). usage: flood.sh PAMOR LCM_FLOOD LCM_LOGGER MODEL_DIR WORK_DIR
 set -u
+. "$(dirname "$0")/common.sh"
 PAMOR=$1 FLOOD=$2 LOGGER=$3 MODEL=$4 WORK=$5
 fail() { echo "flood: FAILED: $*"; [ -f "$WORK/serve.out" ] && grep -v '^primitive' "$WORK/serve.out" | sed 's/^/  serve| /' | tail -12; exit 1; }
 [ "${PAMOR_NETNS_INSIDE:-}" = 1 ] || { echo "flood: skipped: run me through scripts/netns.sh"; exit 77; }
@@ -18,12 +19,7 @@ logger=$!
 sleep 0.5
 "$PAMOR" serve --model "$MODEL" --transport lcm --lcm-url "$URL" --rate 50 --prompt walk >"$WORK/serve.out" 2>"$WORK/serve.err" &
 serve=$!
-i=0
-until grep -q '^primitive' "$WORK/serve.out" 2>/dev/null; do
-  kill -0 $serve 2>/dev/null || fail "serve exited before streaming"
-  i=$((i + 1)); [ $i -lt 600 ] || fail "no primitive within 60 s"
-  sleep 0.1
-done
+wait_streaming "$WORK/serve.out" $serve || fail "$why"
 sleep 1
 "$FLOOD" "$URL" 10000 3 >"$WORK/flood.out" 2>&1 || fail "lcm_flood: $(cat "$WORK/flood.out")"
 cat "$WORK/flood.out"

@@ -9,6 +9,7 @@
 # Inside a private network namespace (scripts/netns.sh), like the other LCM tests.
 # usage: record_replay.sh PAMOR LCM_LOGGER MODEL_DIR WORK_DIR
 set -u
+. "$(dirname "$0")/common.sh"
 PAMOR=$1 LOGGER=$2 MODEL=$3 WORK=$4
 skip() { echo "record_replay: skipped: $*"; exit 77; }
 fail() { echo "record_replay: FAILED: $*"; for f in serve1.out serve2.out; do [ -f "$WORK/$f" ] && sed "s/^/  $f| /" "$WORK/$f" | tail -12; done; exit 1; }
@@ -24,12 +25,7 @@ start_logged() {
   sleep 0.5
   "$PAMOR" serve --model "$MODEL" --transport lcm --lcm-url "$URL" --rate 20 --duration 8 "$@" >"$WORK/serve$n.out" 2>&1 &
   serve_pid=$!
-  i=0
-  until grep -q '^primitive' "$WORK/serve$n.out" 2>/dev/null; do
-    kill -0 $serve_pid 2>/dev/null || { kill -INT $logger_pid; fail "serve $n exited before streaming"; }
-    i=$((i + 1)); [ $i -lt 600 ] || fail "no primitive within 60 s"
-    sleep 0.1
-  done
+  wait_streaming "$WORK/serve$n.out" $serve_pid || { kill -INT $logger_pid; fail "serve $n: $why"; }
 }
 finish_logged() {
   wait $serve_pid || fail "serve $n exited with $?"
