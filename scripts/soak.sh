@@ -9,9 +9,10 @@
 # Every 5 s it samples each program's resident memory. At the end (SIGTERM to all) it checks:
 # exit status 0 everywhere; resident memory flat after the warm-up (the first 60 s, or a fifth of a
 # shorter run): growth at most 2 MiB per program; no non-finite frame; no gap in the frame sequence
-# and its rate within 1 % of 50 Hz; every command sent was applied or refused, none lost; the
-# simulator took at least 98 % of the 500 Hz lowcmd messages and rejected none. Deadline misses are
-# counted and listed with the generation time of each late primitive.
+# and its rate within 1 % of 50 Hz; every command sent was applied or refused, none lost; g1 sent
+# at least 98 % of its 500 Hz lowcmd messages and the simulator rejected none. Deadline misses,
+# g1's late ticks and state timeouts are counted, each deadline miss listed with the generation
+# time of the late primitive.
 #
 #   scripts/soak.sh [--minutes N] [--build DIR] [--out DIR]     (default 5 minutes, build/, soak/)
 # Prints the figures and writes them to OUT/report.txt; exit 1 on a failed check.
@@ -125,8 +126,8 @@ report() {
   # Resident memory: growth after the warm-up, per program.
   for col in 2:serve 3:g1 4:sim; do
     c=${col%%:*} name=${col#*:}
-    g=$(awk -F, -v c="$c" -v w="$warmup" 'NR > 1 && $1 >= w { if (!base) { base = $c; t0 = $1 } if ($c > mx) mx = $c; t = $1 }
-      END { printf "%d %d %d %.0f", base, mx, mx - base, t > t0 ? (mx - base) * 3600 / (t - t0) : 0 }' "$out/rss.csv")
+    g=$(awk -F, -v c="$c" -v w="$warmup" 'NR > 1 && $1 >= w { if (!base) { base = $c; t0 = $1 }; if ($c > mx) mx = $c; t = $1 }
+      END { printf "%d %d %d %.0f", base, mx, mx - base, (t > t0) ? (mx - base) * 3600 / (t - t0) : 0 }' "$out/rss.csv")
     read -r base mx growth per_hour <<<"$g"
     check "$name resident memory flat after ${warmup} s: $((base / 1024)) MiB, at most $((mx / 1024)) MiB, growth $growth KiB ($per_hour KiB an hour; bound 2048 KiB)" '[ "$growth" -le 2048 ]'
   done
@@ -134,10 +135,16 @@ report() {
   echo "g1: $g1line"
   simline=$(grep 'sim stopped' "$out/sim.out" || echo "")
   echo "sim: $simline"
+  # The 500 Hz loops. g1's schedule slips when a tick is late and is not made up twice, so its tick
+  # count says whether the rate held; the simulator takes the newest command each step, so its
+  # count of fresh commands also depends on how late its own steps were (reported, not checked).
+  ticks=$(sed -n 's/^stopped ([a-z ]*): \([0-9]*\) ticks.*/\1/p' <<<"$g1line")
+  check "g1 sent ${ticks:-0} rt/lowcmd messages: at least 98 % of 500 Hz x ${seconds} s" '[ "${ticks:-0}" -ge $((seconds * 490)) ]'
   lowcmd=$(sed -n 's|.*rt/lowcmd \([0-9]*\) ok, \([0-9]*\) rejected.*|\1 \2|p' <<<"$simline")
   read -r ok rejected <<<"${lowcmd:-0 1}"
-  check "the simulator took $ok rt/lowcmd messages (>= 98 % of 500 Hz x ${seconds} s) and rejected $rejected" \
-    '[ "$ok" -ge $((seconds * 490)) ] && [ "$rejected" -eq 0 ]'
+  steps=$(sed -n 's/^sim stopped ([a-z ]*): \([0-9]*\) steps.*/\1/p' <<<"$simline")
+  check "the simulator rejected none of the rt/lowcmd messages ($rejected); it had a fresh one in $ok of its ${steps:-?} steps" '[ "$rejected" -eq 0 ] && [ "$ok" -gt 0 ]'
+  sed -n 's/.*\(holds [0-9]*, damps [0-9]*\).*\(state timeouts [0-9]*\).*\(late ticks [0-9]* (worst [0-9.]* ms)\).*/g1: \1 (the last of each at the final stop), \2, \3/p' <<<"$g1line"
   commands_logged=$(grep -c '"step"' "$out/commands.jsonl" 2>/dev/null || echo 0)
   check "serve --record logged the $n_applied applied commands ($commands_logged)" '[ "$commands_logged" -eq "$n_applied" ]'
   echo "soak: $failures failed check(s)"
