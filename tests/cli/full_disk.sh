@@ -38,12 +38,17 @@ expect_full "quantize --out" int8 "$PAMOR" quantize --model "$MODEL" --precision
 [ ! -e "$D/int8" ] || fail "quantize left a folder"
 expect_full "study make --out" stimuli "$PAMOR" study make --model "$MODEL" --actions walk --seconds 2 --video off --out "$D/stimuli"
 [ ! -e "$D/stimuli" ] || fail "study make left a folder"
-# Quite full: serve --record cannot even write its log's first line; it refuses to start.
-head -c 65536 /dev/zero >"$D/filler2" 2>/dev/null
-expect_full "serve --record" commands.jsonl "$PAMOR" serve --model "$MODEL" --transport lcm --lcm-url memq:// --prompt walk \
-  --duration 1 --record "$D/commands.jsonl"
-[ ! -e "$D/commands.jsonl" ] || fail "serve left commands.jsonl"
-rm -f "$D/filler2"
+# Quite full: serve --record cannot even write its log's first line; it refuses to start. (Only
+# where the tool has serve: a build without the LCM plugin, like the sanitizer stage's, says so.)
+if "$PAMOR" serve 2>&1 | grep -q 'no LCM plugin'; then
+  echo "skipped: serve --record on a full disk (this pamor has no LCM plugin, so no serve)"
+else
+  head -c 65536 /dev/zero >"$D/filler2" 2>/dev/null
+  expect_full "serve --record" commands.jsonl "$PAMOR" serve --model "$MODEL" --transport lcm --lcm-url memq:// --prompt walk \
+    --duration 1 --record "$D/commands.jsonl"
+  [ ! -e "$D/commands.jsonl" ] || fail "serve left commands.jsonl"
+  rm -f "$D/filler2"
+fi
 
 # The same on a roomy disk: they work.
 umount "$D" && mount -t tmpfs -o size=64m tmpfs "$D" || fail "remount"
