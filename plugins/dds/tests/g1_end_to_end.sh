@@ -70,7 +70,12 @@ arm_sdk_signal)
     echo "ok: a stdin command took effect (no LCM plugin: the LCM command is not tried)"
   fi
   kill -TERM $peer; wait $peer
-  check --mode arm_sdk --rate 50 --initial 0.15 --fault signal --fault-at "$(since "$t0" "$ts")"
+  # As in lowcmd_stale: a generator slower than real time (the sanitizer build on an overloaded
+  # machine) starves the stream, the frame watchdog holds the robot before the signal does, and
+  # damping then comes earlier than the signal alone brings it: only the upper bound applies.
+  early=""
+  if grep -q "frame_timeout" g1.out; then early=--hold-may-start-early; fi
+  check --mode arm_sdk --rate 50 --initial 0.15 --fault signal --fault-at "$(since "$t0" "$ts")" $early
   ;;
 refuse_lowcmd)
   # refused MODE WHY MESSAGE PEER_OPTIONS...: pamor g1 --mode MODE must exit non-zero with MESSAGE
