@@ -117,12 +117,7 @@ inline CommandLog parse_command_log(std::string_view text, const std::string& na
     if (line.empty()) throw Error(where + ": an empty line");
     if (log.complete) throw Error(where + ": a line after the end line");
     if (last_unterminated && have_header) break;  // the recorder was cut off mid-line: the log ends before it
-    json::Value v;
-    try {
-      v = json::parse(line, where);
-    } catch (const Error& e) {
-      throw Error(std::string(e.what()));
-    }
+    const json::Value v = json::parse(line, where);  // its errors name `where` already
     if (!v.is_object()) throw Error(where + ": not a JSON object");
     try {
       if (!have_header) {
