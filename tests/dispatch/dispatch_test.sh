@@ -29,7 +29,7 @@ kernel_of() {
     avx512-bf16) echo "panels32 avx512 (fp32 fma, bf16 vdpbf16ps, int8 vpdpbusd)" ;;
     avx512) echo "panels32 avx512 (fp32 fma; bf16, int8 rows)" ;;
     avx2-vnni) echo "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 avx-vnni vpdpbusd)" ;;
-    avx2) echo "panels16 avx2+fma (every format widened to fp32)" ;;
+    avx2) echo "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)" ;;
     x86-64) echo "rows (no panel kernel for this target)" ;;
   esac
 }
@@ -101,7 +101,25 @@ else
   fail "cmake --install $build failed"
 fi
 
-# 5. Under qemu, on CPUs with fewer instructions than this one.
+# 5. int8 on AVX2 with and without AVX-VNNI: vpmaddubsw and vpdpbusd make the same exact integer
+#    sums from the same panels and quantised inputs, and everything else is the same AVX2 code, so
+#    the two variants' int8 rollouts are byte for byte the same (and differ from fp32's: the int8
+#    kernels really ran).
+if has_variant avx2 && has_variant avx2-vnni && cpu_runs avx2-vnni; then
+  if "$pamor" quantize --model "$model" --precision int8 --out "$tmp/int8" >/dev/null 2>&1; then
+    gen() { env PAMOR_CPU=$1 "$pamor" generate --model "$2" --prompt "wave right hand" --valence 0.5 --arousal 0.5 \
+              --seconds 1.2 --seed 7 --out "$3" >/dev/null 2>&1; }
+    if gen avx2 "$tmp/int8" "$tmp/avx2.csv" && gen avx2-vnni "$tmp/int8" "$tmp/vnni.csv" && gen avx2 "$model" "$tmp/fp32.csv"; then
+      if cmp -s "$tmp/avx2.csv" "$tmp/vnni.csv" && ! cmp -s "$tmp/avx2.csv" "$tmp/fp32.csv"; then
+        pass "int8 rollout: avx2 (vpmaddubsw) and avx2-vnni (vpdpbusd) byte-identical ($(wc -l < "$tmp/avx2.csv") lines), unlike fp32's"
+      else fail "int8 rollout: avx2 and avx2-vnni differ ($(cmp "$tmp/avx2.csv" "$tmp/vnni.csv" | head -1)), or equal fp32's"; fi
+    else fail "int8 rollout: pamor generate failed"; fi
+  else fail "pamor quantize --precision int8 failed"; fi
+else
+  echo "SKIPPED: int8 avx2 against avx2-vnni (needs both variants and a CPU with AVX-VNNI)"
+fi
+
+# 6. Under qemu, on CPUs with fewer instructions than this one.
 if [ -z "$qemu" ] || [ ! -x "$qemu" ]; then
   echo "SKIPPED: no qemu-x86_64 (apt-get install qemu-user): the variants were not run on a CPU without AVX-512 or AVX2"
   [ $fails -eq 0 ] && exit 77

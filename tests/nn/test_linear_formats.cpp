@@ -420,6 +420,38 @@ TEST(LinearPanels, MatchTheReferenceAtTheModelsShapes) {
   check_panels<7, 1, 32>(57);       // one input: fp32 only
 }
 
+// int8 panels at the extremes of their integer arithmetic: weights of -128 (a stored file may hold
+// them, though `pamor quantize` writes |q| <= 127) and of 127 against inputs quantised to +-127, so
+// that every pair of products is +-32512 or +-32385, next to int16's limit where vpmaddubsw adds
+// pairs. Exact integer sums give the documented rule to fp32 rounding; a pair that saturated would
+// be off by 1 % or more.
+TEST(LinearPanels, Int8ExtremesAreExact) {
+  constexpr std::size_t kIn = 64, kOut = 32, kRows = 3;
+  if (!nn::panels_available(nn::WeightFormat::i8, kIn, kOut)) GTEST_SKIP() << "no int8 panels on this build";
+  RandomLinear lin(kIn, kOut, 62);
+  std::mt19937 gen(63);
+  std::uniform_int_distribution<int> any_byte(-128, 127);
+  for (std::size_t o = 0; o < kOut; ++o)
+    for (std::size_t i = 0; i < kIn; ++i) {
+      std::int8_t& w = lin.w8[o * kIn + i];
+      w = o == 0 ? std::int8_t(-128) : o == 1 ? std::int8_t(127) : o == 2 ? std::int8_t(i % 2 ? -128 : 127) : std::int8_t(any_byte(gen));
+    }
+  std::vector<float> x(kRows * kIn);
+  for (std::size_t i = 0; i < kIn; ++i) {
+    x[i] = -1.5f;                          // q = -127 everywhere
+    x[kIn + i] = i % 3 ? 2.0f : -2.0f;     // q = +-127
+    x[2 * kIn + i] = float(any_byte(gen)); // q = every level
+  }
+  const PanelCopy packed(lin.view(nn::WeightFormat::i8), kIn, kOut);
+  std::vector<float> y(kRows * kOut);
+  nn::Linear<kIn, kOut>(packed.view).forward<kRows>(x.data(), y.data());
+  const std::vector<double> want = kernel_reference(packed.view, x.data(), kRows, kIn, kOut);
+  for (std::size_t k = 0; k < y.size(); ++k)
+    EXPECT_NEAR(y[k], want[k], 1e-5 * (1.0 + std::abs(want[k]))) << "row " << k / kOut << " output " << k % kOut;
+  // Row 0, output 0: 64 products of (-128) (-127), times the two scales.
+  EXPECT_NEAR(y[0], 64.0 * 128 * 127 * (1.5 / 127) * lin.scale[0] + lin.bias[0], 1e-5 * std::abs(y[0]));
+}
+
 // The quantisation edges of Int8InputQuantisationEdges, for weights in panels: a row of zeros gives
 // the bias, a NaN gives NaN, an inf gives a non-finite output, the other rows are unaffected (the
 // int8 panels quantise the inputs on AVX-512 VNNI and NEON sdot; elsewhere they multiply in fp32).
@@ -639,6 +671,11 @@ TEST(LinearFormats, IsaKernelsInUse) {
   EXPECT_TRUE(nn::panel_quantises_inputs(nn::WeightFormat::i8));  // vpdpbusd on 256 bits
   EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::bf16));
   EXPECT_STREQ(nn::linear_kernel_name(), "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 avx-vnni vpdpbusd)");
+#endif
+#if !defined(__AVXVNNI__) && defined(__AVX2__) && defined(__FMA__) && !defined(__AVX512F__) && !defined(PAMOR_NN_PORTABLE_ONLY)
+  EXPECT_TRUE(nn::panel_quantises_inputs(nn::WeightFormat::i8));  // vpmaddubsw
+  EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::bf16));
+  EXPECT_STREQ(nn::linear_kernel_name(), "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)");
 #endif
 #if defined(__AVX512VNNI__) && defined(__AVX512BW__)
   EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::i8));

@@ -10,8 +10,9 @@
 // The choice is made at compile time, from the target flags (cmake/PamorSimd.cmake):
 //   AVX-512F + BW      panels of 32 (linear_panels_avx512.hpp): fp32; bf16 with AVX512-BF16;
 //                      int8 with AVX512-VNNI (both round or quantise the inputs)
-//   AVX2 + FMA         panels of 16 (linear_panels_vector.hpp): every format, in fp32, except
-//                      int8 with AVX-VNNI (vpdpbusd, quantising the inputs, as AVX512-VNNI)
+//   AVX2 + FMA         panels of 16 (linear_panels_vector.hpp): fp32 and bf16 in fp32; int8 on
+//                      vpdpbusd with AVX-VNNI, on vpmaddubsw otherwise (both quantising the
+//                      inputs, as AVX512-VNNI, with the same results)
 //   aarch64 NEON       panels of 8 (linear_panels_vector.hpp): fp32 and bf16 in fp32; int8 with
 //                      sdot where the target has the dot-product instructions (quantising the
 //                      inputs, as AVX512-VNNI), otherwise in fp32
@@ -63,12 +64,12 @@ inline constexpr bool panel_kernel_for(WeightFormat f) noexcept {
 }
 
 /// Whether this build's panel kernel for format f rounds or quantises the inputs too (AVX-512
-/// bf16 and int8, int8 on NEON sdot and on AVX-VNNI) rather than multiplying them as they are, in fp32.
+/// bf16 and int8, int8 on NEON sdot and on AVX2) rather than multiplying them as they are, in fp32.
 inline constexpr bool panel_quantises_inputs(WeightFormat f) noexcept {
 #if defined(PAMOR_NN_PANELS512)
   return f != WeightFormat::f32 && panel_kernel_for(f);
 #elif defined(PAMOR_NN_INT_DOTS)
-  return f == WeightFormat::i8;  // NEON sdot, AVX-VNNI
+  return f == WeightFormat::i8;  // NEON sdot, AVX2 (vpdpbusd or vpmaddubsw)
 #else
   (void)f;
   return false;
@@ -107,7 +108,7 @@ inline const char* linear_kernel_name() noexcept {
 #elif defined(PAMOR_NN_PANELS_VECTOR) && defined(PAMOR_NN_AVXVNNI)
   return "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 avx-vnni vpdpbusd)";
 #elif defined(PAMOR_NN_PANELS_VECTOR)
-  return "panels16 avx2+fma (every format widened to fp32)";
+  return "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)";
 #elif defined(PAMOR_NN_PORTABLE_ONLY)
   return "rows (portable only, by request)";
 #else

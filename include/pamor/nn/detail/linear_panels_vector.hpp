@@ -12,7 +12,8 @@
 //
 // Every format is multiplied in fp32, as the portable row kernel does (the same numbers up to the
 // order of the additions; bf16 and int8 inputs are not rounded), except int8 where the target has
-// integer dot products (NEON sdot, AVX-VNNI: at the end of this file). A 32-bit lane of a weight vector
+// integer dot products (NEON sdot; on AVX2 vpmaddubsw, or vpdpbusd with AVX-VNNI: at the end of
+// this file). A 32-bit lane of a weight vector
 // holds one output's G consecutive inputs (G = 1 fp32, 2 bf16, 4 int8), and phase k of the vector,
 // the lanes' k-th weights widened to fp32 by shifts, meets input G g + k broadcast:
 //
@@ -44,15 +45,21 @@
 #define PAMOR_NN_PANELS_VECTOR 1
 #endif
 // int8 panels on integer dot products (below): sdot where the aarch64 target has the dot-product
-// instructions, vpdpbusd where the x86-64 target has AVX-VNNI (-mavxvnni, or -march= a CPU with it).
+// instructions; on every AVX2 target, vpdpbusd where it has AVX-VNNI (-mavxvnni, or -march= a CPU
+// with it) and vpmaddubsw + vpmaddwd otherwise.
 #if defined(PAMOR_NN_PANELS_VECTOR) && XSIMD_WITH_NEON64 && defined(__ARM_FEATURE_DOTPROD)
 #define PAMOR_NN_SDOT_NEON 1
 #define PAMOR_NN_INT_DOTS 1
 #include <arm_neon.h>
 #endif
-#if defined(PAMOR_NN_PANELS_VECTOR) && XSIMD_WITH_AVX2 && defined(__AVXVNNI__)
-#define PAMOR_NN_AVXVNNI 1
+#if defined(PAMOR_NN_PANELS_VECTOR) && XSIMD_WITH_AVX2
+#define PAMOR_NN_INT_DOTS_AVX2 1
 #define PAMOR_NN_INT_DOTS 1
+#if defined(__AVXVNNI__)
+#define PAMOR_NN_AVXVNNI 1
+#else
+#define PAMOR_NN_MADDUBS 1
+#endif
 #include <immintrin.h>
 #endif
 
@@ -178,9 +185,10 @@ inline void panels_of(const LinearWeights& lw, const float* x, float* y, ThreadP
 
 #if defined(PAMOR_NN_INT_DOTS)
 // int8 on integer dot products: `sdot` on aarch64 with the dot-product instructions of ARMv8.2
-// (__ARM_FEATURE_DOTPROD: the Jetson Orin's Cortex-A78AE has them), and AVX-VNNI's 256-bit
-// `vpdpbusd` on x86-64 (__AVXVNNI__: Intel since Alder Lake, AMD since Zen 5). As the AVX-512 VNNI
-// kernel does, the inputs are quantised per row, symmetric, once per call, by the same rule:
+// (__ARM_FEATURE_DOTPROD: the Jetson Orin's Cortex-A78AE has them), AVX-VNNI's 256-bit `vpdpbusd`
+// on x86-64 (__AVXVNNI__: Intel since Alder Lake, AMD since Zen 5), and on other AVX2 CPUs
+// `vpmaddubsw` + `vpmaddwd` (below). As the AVX-512 VNNI kernel does, the inputs are quantised per
+// row, symmetric, once per call, by the same rule:
 //
 //   s[r] = max_i |x[r][i]| / 127,  q[r][i] = round_to_nearest_even(x[r][i] * (127 / max_i |x[r][i]|))
 //   y[r][o] = float(sum_i w[o][i] q[r][i]) * (s[r] * row_scale[o]) + bias[o]
@@ -196,6 +204,13 @@ inline void panels_of(const LinearWeights& lw, const float* x, float* y, ThreadP
 // multiplies signed by signed bytes. vpdpbusd multiplies unsigned by signed ones, so there the
 // inputs are stored as q + 128 and the 128 * sum_i w[o][i] this adds is taken off again: the panel's
 // weights are dotted once with bytes of 128 (panel_sums), before its row blocks.
+//
+// Without AVX-VNNI, vpmaddubsw multiplies unsigned by signed bytes and adds pairs into int16, with
+// saturation. The weights' magnitudes |w| (<= 128, as unsigned bytes) meet the inputs with the
+// weights' signs moved onto them (vpsignb: |q| <= 127), so a pair is at most 2 * 128 * 127 = 32512
+// and never saturates; vpmaddwd against ones then adds the pairs into int32. The sums are the same
+// exact integers, so the results are bit for bit those of the vpdpbusd kernels, from the same
+// panels.
 namespace idot {
 
 using Acc = Words;  // 4 (NEON) or 8 (AVX2) int32 sums
@@ -203,11 +218,24 @@ using Acc = Words;  // 4 (NEON) or 8 (AVX2) int32 sums
 /// Rows of a block: 20 accumulators + 2 weight vectors + 1 broadcast input of the 32 registers.
 inline constexpr std::size_t kRowBlock = 10;
 using Quant = std::int8_t;
-#else
+#elif defined(PAMOR_NN_AVXVNNI)
 /// Rows of a block: 10 accumulators + 2 weight vectors + the broadcast input of the 16 registers.
 inline constexpr std::size_t kRowBlock = 5;
 using Quant = std::uint8_t;  // q + 128
+#else
+/// Rows of a block: 5, as for vpdpbusd, though 10 accumulators + 2 weight vectors and their
+/// magnitudes + the broadcast, its signed copy and the int16 ones are more than 16 registers: GCC 12
+/// keeps some accumulators on the stack, and that was still 4 % faster than blocks of 4 (whose 10
+/// rows are 3 passes over the panel, not 2) on Zen 5. -DPAMOR_NN_MADDUBS_ROWS=N to measure others.
+#if defined(PAMOR_NN_MADDUBS_ROWS)
+inline constexpr std::size_t kRowBlock = PAMOR_NN_MADDUBS_ROWS;
+#else
+inline constexpr std::size_t kRowBlock = 5;
 #endif
+using Quant = std::int8_t;
+#endif
+/// The quantised inputs' offset: vpdpbusd takes them as unsigned bytes, q + 128.
+inline constexpr int kQuantOffset = std::is_signed_v<Quant> ? 0 : 128;
 /// Upper bound of the stack buffer for the quantised inputs; more rows are done in groups.
 inline constexpr std::size_t kPrepBytes = 64 * 1024;
 template <std::size_t In> inline constexpr std::size_t kGroupRows = In <= kPrepBytes ? kPrepBytes / In : 1;
@@ -223,15 +251,19 @@ inline void quantise_quad(const float* v, Quant* q) noexcept {
   std::memcpy(q, &quad, sizeof quad);
 #else
   const __m128i n = _mm_cvtps_epi32(_mm_round_ps(_mm_loadu_ps(v), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
+#if defined(PAMOR_NN_AVXVNNI)
   const __m128i u = _mm_add_epi32(n, _mm_set1_epi32(128));  // 1 .. 255
   const __m128i b = _mm_packus_epi16(_mm_packs_epi32(u, u), _mm_setzero_si128());
+#else
+  const __m128i b = _mm_packs_epi16(_mm_packs_epi32(n, n), _mm_setzero_si128());  // -127 .. 127
+#endif
   const std::int32_t quad = _mm_cvtsi128_si32(b);
   std::memcpy(q, &quad, sizeof quad);
 #endif
 }
 
 /// Quantises one row of In inputs (In % 4 == 0) into q; returns its scale.
-#if defined(PAMOR_NN_AVXVNNI)
+#if defined(PAMOR_NN_INT_DOTS_AVX2)
 template <std::size_t In> inline float quantise_row(const float* x, Quant* q) noexcept {
   static_assert(In % 4 == 0, "int8 panels take whole groups of 4 inputs");
   constexpr std::size_t kFull = In / 8 * 8;
@@ -254,17 +286,22 @@ template <std::size_t In> inline float quantise_row(const float* x, Quant* q) no
   const float m = _mm_cvtss_f32(_mm_max_ss(m4, _mm_shuffle_ps(m4, m4, 1)));
   const bool any_bad = _mm_movemask_ps(bad4) != 0;
   if (any_bad || m == 0.0f) {
-    std::memset(q, 128, In);  // q = 0
+    std::memset(q, kQuantOffset, In);  // q = 0
     return any_bad ? __builtin_nanf("") : 0.0f;
   }
   const __m256 inv = _mm256_set1_ps(127.0f / m);
-  const __m256i offset = _mm256_set1_epi32(128);
+  const __m256i offset = _mm256_set1_epi32(kQuantOffset);
   for (std::size_t i = 0; i < kFull; i += 8) {
     // Rounded to nearest even whatever MXCSR says; |x * inv| <= 127 (+ rounding), so q + 128 is 1..255.
     const __m256 v = _mm256_round_ps(_mm256_mul_ps(_mm256_loadu_ps(x + i), inv), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
     const __m256i n = _mm256_add_epi32(_mm256_cvtps_epi32(v), offset);
-    const __m128i w = _mm_packus_epi32(_mm256_castsi256_si128(n), _mm256_extracti128_si256(n, 1));
-    _mm_storel_epi64(reinterpret_cast<__m128i*>(q + i), _mm_packus_epi16(w, w));
+    if constexpr (kQuantOffset != 0) {
+      const __m128i w = _mm_packus_epi32(_mm256_castsi256_si128(n), _mm256_extracti128_si256(n, 1));
+      _mm_storel_epi64(reinterpret_cast<__m128i*>(q + i), _mm_packus_epi16(w, w));
+    } else {
+      const __m128i w = _mm_packs_epi32(_mm256_castsi256_si128(n), _mm256_extracti128_si256(n, 1));
+      _mm_storel_epi64(reinterpret_cast<__m128i*>(q + i), _mm_packs_epi16(w, w));
+    }
   }
   if constexpr (In % 8 != 0) {
     const float* t = x + kFull;
@@ -296,12 +333,29 @@ template <std::size_t In> inline float quantise_row(const float* x, Quant* q) no
 }
 #endif
 
-/// acc[h][r] += the products of one group's two weight vectors with row r's 4 inputs (quad).
-inline Acc dot4(Acc acc, const Acc& w, std::int32_t quad) noexcept {
-#if defined(PAMOR_NN_SDOT_NEON)
-  return vdotq_s32(acc, vreinterpretq_s8_s32(w), vreinterpretq_s8_s32(vdupq_n_s32(quad)));
+/// A weight vector as the dot product takes it: as loaded, and for vpmaddubsw its magnitudes too
+/// (once per load, for every row of the block).
+struct Weights {
+  Acc w;
+#if defined(PAMOR_NN_MADDUBS)
+  Acc magnitude;
+  explicit Weights(const Acc& v) noexcept : w(v), magnitude(_mm256_abs_epi8(v)) {}
 #else
-  return _mm256_dpbusd_avx_epi32(acc, _mm256_set1_epi32(quad), w);
+  explicit Weights(const Acc& v) noexcept : w(v) {}
+#endif
+};
+
+/// acc + the products of a weight vector (each lane one output's 4 weights) with one row's 4
+/// quantised inputs (quad), added a lane.
+inline Acc dot4(Acc acc, const Weights& w, std::int32_t quad) noexcept {
+#if defined(PAMOR_NN_SDOT_NEON)
+  return vdotq_s32(acc, vreinterpretq_s8_s32(w.w), vreinterpretq_s8_s32(vdupq_n_s32(quad)));
+#elif defined(PAMOR_NN_AVXVNNI)
+  return _mm256_dpbusd_avx_epi32(acc, _mm256_set1_epi32(quad), w.w);
+#else
+  const __m256i signed_q = _mm256_sign_epi8(_mm256_set1_epi32(quad), w.w);  // q * sign(w): |.| <= 127
+  const __m256i pairs = _mm256_maddubs_epi16(w.magnitude, signed_q);         // |.| <= 32512: exact
+  return _mm256_add_epi32(acc, _mm256_madd_epi16(pairs, _mm256_set1_epi16(1)));
 #endif
 }
 
@@ -319,8 +373,8 @@ PAMOR_NN_NOINLINE void panel_dots(const unsigned char* panel, const Quant* q, Ac
     } else if (g % kGroupsPerLine == 0) {
       prefetch(w + kPrefetchBytes);
     }
-    const Acc w0 = Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w));
-    const Acc w1 = Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w) + kLanes);
+    const Weights w0(Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w)));
+    const Weights w1(Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w) + kLanes));
     PAMOR_NN_UNROLL
     for (std::size_t r = 0; r < R; ++r) {
       std::int32_t quad;
@@ -336,6 +390,7 @@ PAMOR_NN_NOINLINE void panel_dots(const unsigned char* panel, const Quant* q, Ac
   }
 }
 
+#if defined(PAMOR_NN_AVXVNNI)
 /// sums[h] = 128 * the sum of each output's weights in one panel (what vpdpbusd's q + 128 adds).
 /// A pass of its own rather than two more accumulators in panel_dots: those would take the 16th
 /// register, and GCC then spills every accumulator on every group. It also brings the panel into
@@ -345,19 +400,19 @@ template <std::size_t In> PAMOR_NN_NOINLINE void panel_sums(const unsigned char*
   for (std::size_t g = 0; g < In / 4; ++g) {
     const unsigned char* w = panel + g * kGroupBytes;
     prefetch(w + kPrefetchBytes);
-    s0 = dot4(s0, Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w)), std::int32_t(0x80808080u));
-    s1 = dot4(s1, Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w) + kLanes), std::int32_t(0x80808080u));
+    s0 = dot4(s0, Weights(Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w))), std::int32_t(0x80808080u));
+    s1 = dot4(s1, Weights(Acc::load_unaligned(reinterpret_cast<const std::int32_t*>(w) + kLanes)), std::int32_t(0x80808080u));
   }
   sums[0] = s0;
   sums[1] = s1;
 }
+#endif
 
 /// y (Rows x Out) for int8 weights in panels, the inputs quantised per row (above).
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
   constexpr std::size_t kPanelBytes = In / 4 * kGroupBytes;
   constexpr std::size_t GR = kGroupRows<In> < Rows ? kGroupRows<In> : Rows;
-  constexpr bool kOffsetInputs = !std::is_signed_v<Quant>;
   const auto* w = static_cast<const unsigned char*>(lw.weight);
   auto group = [&](auto group_rows, std::size_t g0) {
     constexpr std::size_t N = decltype(group_rows)::value;
@@ -368,7 +423,9 @@ inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadP
     auto rows = [&](std::size_t begin, std::size_t end) noexcept {
       for (std::size_t p = begin / kPanelOutputs; p < end / kPanelOutputs; ++p) {
         Acc sums[2] = {Acc(0), Acc(0)};
-        if constexpr (kOffsetInputs) panel_sums<In>(w + p * kPanelBytes, sums);
+#if defined(PAMOR_NN_AVXVNNI)
+        panel_sums<In>(w + p * kPanelBytes, sums);  // what vpdpbusd's q + 128 adds
+#endif
         simd::for_row_blocks_of<N, kRowBlock>([&](auto block_rows, std::size_t r0) {
           constexpr std::size_t R = decltype(block_rows)::value;
           Acc acc[2][R];
