@@ -8,8 +8,8 @@
 include_guard(GLOBAL)
 
 option(PAMOR_CPU_DISPATCH "x86-64: build the pamor tool once per CPU variant and pick one at start-up (docs/performance.md)" OFF)
-set(PAMOR_CPU_VARIANTS "x86-64;avx2;avx2-vnni;avx512;avx512-bf16" CACHE STRING
-    "With PAMOR_CPU_DISPATCH: the variants to compile (x86-64, avx2, avx2-vnni, avx512, avx512-bf16); x86-64 should stay, it runs everywhere")
+set(PAMOR_CPU_VARIANTS "x86-64;avx2;avx2-vnni;avx512;avx512-vnni;avx512-bf16" CACHE STRING
+    "With PAMOR_CPU_DISPATCH: the variants to compile (x86-64, avx2, avx2-vnni, avx512, avx512-vnni, avx512-bf16); x86-64 should stay, it runs everywhere")
 
 function(pamor_cpu_variant_flags variant out)
   set(avx2 -mavx2 -mfma)
@@ -22,10 +22,12 @@ function(pamor_cpu_variant_flags variant out)
     set(flags -march=x86-64 ${avx2} -mavxvnni)
   elseif(variant STREQUAL "avx512")
     set(flags -march=x86-64 ${avx512})
+  elseif(variant STREQUAL "avx512-vnni")
+    set(flags -march=x86-64 ${avx512} -mavx512vnni)
   elseif(variant STREQUAL "avx512-bf16")
     set(flags -march=x86-64 ${avx512} -mavx512vnni -mavx512bf16)
   else()
-    message(FATAL_ERROR "PAMOR_CPU_VARIANTS: unknown variant '${variant}' (x86-64, avx2, avx2-vnni, avx512, avx512-bf16)")
+    message(FATAL_ERROR "PAMOR_CPU_VARIANTS: unknown variant '${variant}' (x86-64, avx2, avx2-vnni, avx512, avx512-vnni, avx512-bf16)")
   endif()
   set(${out} ${flags} PARENT_SCOPE)
 endfunction()

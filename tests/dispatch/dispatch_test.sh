@@ -18,6 +18,7 @@ cpu_has() { for f in "$@"; do [[ "$flags" == *" $f "* ]] || return 1; done; }
 cpu_runs() {
   case $1 in
     avx512-bf16) cpu_has avx2 fma avx512f avx512bw avx512cd avx512dq avx512vl avx512_vnni avx512_bf16 ;;
+    avx512-vnni) cpu_has avx2 fma avx512f avx512bw avx512cd avx512dq avx512vl avx512_vnni ;;
     avx512) cpu_has avx2 fma avx512f avx512bw avx512cd avx512dq avx512vl ;;
     avx2-vnni) cpu_has avx2 fma avx_vnni ;;
     avx2) cpu_has avx2 fma ;;
@@ -27,6 +28,7 @@ cpu_runs() {
 kernel_of() {
   case $1 in
     avx512-bf16) echo "panels32 avx512 (fp32 fma, bf16 vdpbf16ps, int8 vpdpbusd)" ;;
+    avx512-vnni) echo "panels32 avx512 (fp32 fma, int8 vpdpbusd; bf16 rows)" ;;
     avx512) echo "panels32 avx512 (fp32 fma; bf16, int8 rows)" ;;
     avx2-vnni) echo "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 avx-vnni vpdpbusd)" ;;
     avx2) echo "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)" ;;
@@ -34,7 +36,7 @@ kernel_of() {
   esac
 }
 best=""
-for v in avx512-bf16 avx512 avx2-vnni avx2 x86-64; do
+for v in avx512-bf16 avx512-vnni avx512 avx2-vnni avx2 x86-64; do
   if has_variant $v && cpu_runs $v; then best=$v; break; fi
 done
 
@@ -135,7 +137,7 @@ for model_cpu in Haswell Nehalem; do
   has_variant $expect || continue
   q=("$qemu" -cpu $model_cpu)
   check_info "qemu -cpu $model_cpu, chosen" $expect "${q[@]}"
-  for v in avx512-bf16 avx512 avx2-vnni avx2; do
+  for v in avx512-bf16 avx512-vnni avx512 avx2-vnni avx2; do
     [ $v = $expect ] && break
     has_variant $v && check_refused "qemu -cpu $model_cpu, PAMOR_CPU=$v" "which this CPU lacks" env PAMOR_CPU=$v "${q[@]}"
   done

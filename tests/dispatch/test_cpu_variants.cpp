@@ -78,6 +78,8 @@ TEST(CpuVariants, EachKnownCpuGetsItsBestVariant) {
   EXPECT_STREQ(first_runnable(alder_lake), "avx2-vnni");
   EXPECT_STREQ(first_runnable(skylake_x), "avx512");
   EXPECT_STREQ(first_runnable(skylake_x | cli::kAvxvnni), "avx512");
+  const cli::CpuFeatures icelake = skylake_x | cli::kAvx512vnni;  // and Cascade Lake, Tiger Lake
+  EXPECT_STREQ(first_runnable(icelake), "avx512-vnni");
   EXPECT_STREQ(first_runnable(zen4), "avx512-bf16");
   EXPECT_STREQ(first_runnable(zen5), "avx512-bf16");
   EXPECT_EQ(cli::missing_features(*cli::find_cpu_variant("avx2-vnni"), haswell), "avxvnni");

@@ -58,10 +58,13 @@ struct CpuVariant {
 /// Every variant, fastest first: the launcher takes the first one compiled that the CPU runs. A
 /// variant whose requirements include another's always comes before it; avx512 and avx2-vnni need
 /// different things (Ice Lake and Zen 4 have AVX-512 without AVX-VNNI, Alder Lake the reverse), and
-/// a CPU with both runs avx512's wider panels.
+/// a CPU with both runs avx512's wider panels. avx512-vnni is Cascade Lake, Ice Lake and Tiger Lake:
+/// AVX-512 VNNI (int8 panels on vpdpbusd) without BF16.
 inline constexpr CpuVariant kCpuVariants[] = {
     {"avx512-bf16", "AVX-512 F/BW/CD/DQ/VL with VNNI and BF16",
      kSse2 | kAvx2 | kFma | kAvx512f | kAvx512bw | kAvx512cd | kAvx512dq | kAvx512vl | kAvx512vnni | kAvx512bf16},
+    {"avx512-vnni", "AVX-512 F/BW/CD/DQ/VL with VNNI",
+     kSse2 | kAvx2 | kFma | kAvx512f | kAvx512bw | kAvx512cd | kAvx512dq | kAvx512vl | kAvx512vnni},
     {"avx512", "AVX-512 F/BW/CD/DQ/VL", kSse2 | kAvx2 | kFma | kAvx512f | kAvx512bw | kAvx512cd | kAvx512dq | kAvx512vl},
     {"avx2-vnni", "AVX2, FMA and AVX-VNNI", kSse2 | kAvx2 | kFma | kAvxvnni},
     {"avx2", "AVX2 and FMA", kSse2 | kAvx2 | kFma},
