@@ -10,12 +10,12 @@
 // instead end every 1-2 outputs x 10 rows in horizontal sums and read two or more rows of W at
 // once.
 //
-// Every format is multiplied in fp32, as the portable row kernel does (the same numbers up to the
-// order of the additions; bf16 and int8 inputs are not rounded), except int8 where the target has
-// integer dot products (NEON sdot; on AVX2 vpmaddubsw, or vpdpbusd with AVX-VNNI: at the end of
-// this file). A 32-bit lane of a weight vector
-// holds one output's G consecutive inputs (G = 1 fp32, 2 bf16, 4 int8), and phase k of the vector,
-// the lanes' k-th weights widened to fp32 by shifts, meets input G g + k broadcast:
+// fp32 and bf16 are multiplied in fp32, as the portable row kernel does (the same numbers up to
+// the order of the additions; bf16 inputs are not rounded). int8 is too on NEON without the
+// dot-product instructions; every AVX2 target and NEON with sdot use integer dot products instead
+// (at the end of this file). A 32-bit lane of a weight vector holds one output's G consecutive
+// inputs (G = 1 fp32, 2 bf16, 4 int8), and phase k of the vector, the lanes' k-th weights widened
+// to fp32 by shifts, meets input G g + k broadcast:
 //
 //   bf16  phase 0 = lane << 16, phase 1 = lane & 0xFFFF0000 (a bf16 is the top half of an fp32)
 //   int8  phase k = float((lane << (24 - 8k)) >> 24)        (arithmetic shift: sign-extended)
