@@ -16,6 +16,7 @@
 #include <cstdio>
 #include <cstring>
 #include <limits>
+#include <optional>
 #include <random>
 #include <thread>
 #include <utility>
@@ -420,14 +421,13 @@ TEST(LinearPanels, MatchTheReferenceAtTheModelsShapes) {
   check_panels<7, 1, 32>(57);       // one input: fp32 only
 }
 
-// int8 panels at the extremes of their integer arithmetic: weights of -128 (a stored file may hold
-// them, though `pamor quantize` writes |q| <= 127) and of 127 against inputs quantised to +-127, so
-// that every pair of products is +-32512 or +-32385, next to int16's limit where vpmaddubsw adds
-// pairs. Exact integer sums give the documented rule to fp32 rounding; a pair that saturated would
-// be off by 1 % or more.
-TEST(LinearPanels, Int8ExtremesAreExact) {
+// int8 at the extremes of the integer arithmetic: weights of -128 (a stored file may hold them,
+// though `pamor quantize` writes |q| <= 127) and of 127 against inputs quantised to +-127, so that
+// every pair of products is +-32512 or +-32385, next to int16's limit where vpmaddubsw adds pairs.
+// Exact integer sums give the documented rule to fp32 rounding; a pair that saturated would be off
+// by 1 % or more. In panels where this build has int8 panels, otherwise through its row kernel.
+TEST(LinearFormats, Int8ExtremesAreExact) {
   constexpr std::size_t kIn = 64, kOut = 32, kRows = 3;
-  if (!nn::panels_available(nn::WeightFormat::i8, kIn, kOut)) GTEST_SKIP() << "no int8 panels on this build";
   RandomLinear lin(kIn, kOut, 62);
   std::mt19937 gen(63);
   std::uniform_int_distribution<int> any_byte(-128, 127);
@@ -442,10 +442,14 @@ TEST(LinearPanels, Int8ExtremesAreExact) {
     x[kIn + i] = i % 3 ? 2.0f : -2.0f;     // q = +-127
     x[2 * kIn + i] = float(any_byte(gen)); // q = every level
   }
-  const PanelCopy packed(lin.view(nn::WeightFormat::i8), kIn, kOut);
+  const nn::LinearWeights rows = lin.view(nn::WeightFormat::i8);
+  std::optional<PanelCopy> packed;
+  if (nn::panels_available(nn::WeightFormat::i8, kIn, kOut)) packed.emplace(rows, kIn, kOut);
+  const nn::LinearWeights& w = packed ? packed->view : rows;
+  std::printf("int8 extremes through %s\n", packed ? "panels" : "rows");
   std::vector<float> y(kRows * kOut);
-  nn::Linear<kIn, kOut>(packed.view).forward<kRows>(x.data(), y.data());
-  const std::vector<double> want = kernel_reference(packed.view, x.data(), kRows, kIn, kOut);
+  nn::Linear<kIn, kOut>(w).forward<kRows>(x.data(), y.data());
+  const std::vector<double> want = kernel_reference(w, x.data(), kRows, kIn, kOut);
   for (std::size_t k = 0; k < y.size(); ++k)
     EXPECT_NEAR(y[k], want[k], 1e-5 * (1.0 + std::abs(want[k]))) << "row " << k / kOut << " output " << k % kOut;
   // Row 0, output 0: 64 products of (-128) (-127), times the two scales.
