@@ -458,7 +458,8 @@ TEST(LinearFormats, Int8ExtremesAreExact) {
 
 // The quantisation edges of Int8InputQuantisationEdges, for weights in panels: a row of zeros gives
 // the bias, a NaN gives NaN, an inf gives a non-finite output, the other rows are unaffected (the
-// int8 panels quantise the inputs on AVX-512 VNNI and NEON sdot; elsewhere they multiply in fp32).
+// int8 panels quantise the inputs on AVX-512 VNNI, AVX2 and NEON sdot; on NEON without sdot they
+// multiply in fp32).
 TEST(LinearPanels, InputEdgesInPanels) {
   constexpr std::size_t kIn = 64, kOut = 32, kRows = 4;
   const RandomLinear lin(kIn, kOut, 60);

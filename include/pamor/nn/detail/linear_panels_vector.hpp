@@ -251,12 +251,9 @@ inline void quantise_quad(const float* v, Quant* q) noexcept {
   std::memcpy(q, &quad, sizeof quad);
 #else
   const __m128i n = _mm_cvtps_epi32(_mm_round_ps(_mm_loadu_ps(v), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC));
-#if defined(PAMOR_NN_AVXVNNI)
-  const __m128i u = _mm_add_epi32(n, _mm_set1_epi32(128));  // 1 .. 255
-  const __m128i b = _mm_packus_epi16(_mm_packs_epi32(u, u), _mm_setzero_si128());
-#else
-  const __m128i b = _mm_packs_epi16(_mm_packs_epi32(n, n), _mm_setzero_si128());  // -127 .. 127
-#endif
+  const __m128i u = _mm_add_epi32(n, _mm_set1_epi32(kQuantOffset));  // 1 .. 255 or -127 .. 127
+  const __m128i h = _mm_packs_epi32(u, u);
+  const __m128i b = kQuantOffset != 0 ? _mm_packus_epi16(h, _mm_setzero_si128()) : _mm_packs_epi16(h, _mm_setzero_si128());
   const std::int32_t quad = _mm_cvtsi128_si32(b);
   std::memcpy(q, &quad, sizeof quad);
 #endif
@@ -292,7 +289,8 @@ template <std::size_t In> inline float quantise_row(const float* x, Quant* q) no
   const __m256 inv = _mm256_set1_ps(127.0f / m);
   const __m256i offset = _mm256_set1_epi32(kQuantOffset);
   for (std::size_t i = 0; i < kFull; i += 8) {
-    // Rounded to nearest even whatever MXCSR says; |x * inv| <= 127 (+ rounding), so q + 128 is 1..255.
+    // Rounded to nearest even whatever MXCSR says; |x * inv| <= 127 (+ rounding), so q + 128 is
+    // 1..255 (vpdpbusd) and q is -127..127 (vpmaddubsw): packing saturates nothing.
     const __m256 v = _mm256_round_ps(_mm256_mul_ps(_mm256_loadu_ps(x + i), inv), _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
     const __m256i n = _mm256_add_epi32(_mm256_cvtps_epi32(v), offset);
     if constexpr (kQuantOffset != 0) {
