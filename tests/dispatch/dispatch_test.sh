@@ -28,8 +28,8 @@ cpu_runs() {
 kernel_of() {
   case $1 in
     avx512-bf16) echo "panels32 avx512 (fp32 fma, bf16 vdpbf16ps, int8 vpdpbusd)" ;;
-    avx512-vnni) echo "panels32 avx512 (fp32 fma, int8 vpdpbusd; bf16 rows)" ;;
-    avx512) echo "panels32 avx512 (fp32 fma; bf16, int8 rows)" ;;
+    avx512-vnni) echo "panels32 avx512 (fp32 fma, bf16 widened to fp32, int8 vpdpbusd)" ;;
+    avx512) echo "panels32 avx512 (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)" ;;
     avx2-vnni) echo "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 avx-vnni vpdpbusd)" ;;
     avx2) echo "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)" ;;
     x86-64) echo "rows (no panel kernel for this target)" ;;
@@ -103,23 +103,32 @@ else
   fail "cmake --install $build failed"
 fi
 
-# 5. int8 on AVX2 with and without AVX-VNNI: vpmaddubsw and vpdpbusd make the same exact integer
-#    sums from the same panels and quantised inputs, and everything else is the same AVX2 code, so
-#    the two variants' int8 rollouts are byte for byte the same (and differ from fp32's: the int8
-#    kernels really ran).
-if has_variant avx2 && has_variant avx2-vnni && cpu_runs avx2-vnni; then
-  if "$pamor" quantize --model "$model" --precision int8 --out "$tmp/int8" >/dev/null 2>&1; then
-    gen() { env PAMOR_CPU=$1 "$pamor" generate --model "$2" --prompt "wave right hand" --valence 0.5 --arousal 0.5 \
-              --seconds 1.2 --seed 7 --out "$3" >/dev/null 2>&1; }
-    if gen avx2 "$tmp/int8" "$tmp/avx2.csv" && gen avx2-vnni "$tmp/int8" "$tmp/vnni.csv" && gen avx2 "$model" "$tmp/fp32.csv"; then
-      if cmp -s "$tmp/avx2.csv" "$tmp/vnni.csv" && ! cmp -s "$tmp/avx2.csv" "$tmp/fp32.csv"; then
-        pass "int8 rollout: avx2 (vpmaddubsw) and avx2-vnni (vpdpbusd) byte-identical ($(wc -l < "$tmp/avx2.csv") lines), unlike fp32's"
-      else fail "int8 rollout: avx2 and avx2-vnni differ ($(cmp "$tmp/avx2.csv" "$tmp/vnni.csv" | head -1)), or equal fp32's"; fi
-    else fail "int8 rollout: pamor generate failed"; fi
-  else fail "pamor quantize --precision int8 failed"; fi
-else
-  echo "SKIPPED: int8 avx2 against avx2-vnni (needs both variants and a CPU with AVX-VNNI)"
-fi
+# 5. int8 with and without VNNI, at each vector width: vpmaddubsw and vpdpbusd make the same exact
+#    integer sums from the same panels and quantised inputs, and everything else is the same code,
+#    so the two variants' int8 rollouts are byte for byte the same (and differ from fp32's: the int8
+#    kernels really ran). AVX2: avx2 against avx2-vnni; AVX-512: avx512 against avx512-vnni (only
+#    where the build has both: scripts/dispatch-check.sh builds neither AVX-512 one).
+int8_model=""
+gen() { env PAMOR_CPU=$1 "$pamor" generate --model "$2" --prompt "wave right hand" --valence 0.5 --arousal 0.5 \
+          --seconds 1.2 --seed 7 --out "$3" >/dev/null 2>&1; }
+same_int8() {
+  local plain=$1 vnni=$2
+  if ! has_variant $plain || ! has_variant $vnni || ! cpu_runs $vnni; then
+    echo "SKIPPED: int8 $plain against $vnni (needs both variants and a CPU that runs $vnni)"
+    return
+  fi
+  if [ -z "$int8_model" ]; then
+    "$pamor" quantize --model "$model" --precision int8 --out "$tmp/int8" >/dev/null 2>&1 || { fail "pamor quantize --precision int8 failed"; return; }
+    int8_model=$tmp/int8
+  fi
+  if gen $plain "$int8_model" "$tmp/$plain.csv" && gen $vnni "$int8_model" "$tmp/$vnni.csv" && gen $plain "$model" "$tmp/$plain-fp32.csv"; then
+    if cmp -s "$tmp/$plain.csv" "$tmp/$vnni.csv" && ! cmp -s "$tmp/$plain.csv" "$tmp/$plain-fp32.csv"; then
+      pass "int8 rollout: $plain (vpmaddubsw) and $vnni (vpdpbusd) byte-identical ($(wc -l < "$tmp/$plain.csv") lines), unlike fp32's"
+    else fail "int8 rollout: $plain and $vnni differ ($(cmp "$tmp/$plain.csv" "$tmp/$vnni.csv" | head -1)), or equal fp32's"; fi
+  else fail "int8 rollout: pamor generate failed ($plain / $vnni)"; fi
+}
+same_int8 avx2 avx2-vnni
+same_int8 avx512 avx512-vnni
 
 # 6. Under qemu, on CPUs with fewer instructions than this one.
 if [ -z "$qemu" ] || [ ! -x "$qemu" ]; then

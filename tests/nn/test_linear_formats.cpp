@@ -458,7 +458,7 @@ TEST(LinearFormats, Int8ExtremesAreExact) {
 
 // The quantisation edges of Int8InputQuantisationEdges, for weights in panels: a row of zeros gives
 // the bias, a NaN gives NaN, an inf gives a non-finite output, the other rows are unaffected (the
-// int8 panels quantise the inputs on AVX-512 VNNI, AVX2 and NEON sdot; on NEON without sdot they
+// int8 panels quantise the inputs on AVX-512, AVX2 and NEON sdot; on NEON without sdot they
 // multiply in fp32).
 TEST(LinearPanels, InputEdgesInPanels) {
   constexpr std::size_t kIn = 64, kOut = 32, kRows = 4;
@@ -489,10 +489,8 @@ TEST(LinearPanels, AvailableExactlyWhereTheKernelsAre) {
               nn::panel_kernel_for(nn::WeightFormat::f32) ? "yes" : "no", nn::panel_kernel_for(nn::WeightFormat::bf16) ? "yes" : "no",
               nn::panel_kernel_for(nn::WeightFormat::i8) ? "yes" : "no");
 #if defined(__AVX512F__) && defined(__AVX512BW__) && (defined(__GNUC__) || defined(__clang__))
-  EXPECT_EQ(nn::kPanelOutputs, 32u);
-  EXPECT_TRUE(nn::panel_kernel_for(nn::WeightFormat::f32));
-  EXPECT_EQ(nn::panel_kernel_for(nn::WeightFormat::bf16), nn::linear_uses_isa_kernel(nn::WeightFormat::bf16));
-  EXPECT_EQ(nn::panel_kernel_for(nn::WeightFormat::i8), nn::linear_uses_isa_kernel(nn::WeightFormat::i8));
+  EXPECT_EQ(nn::kPanelOutputs, 32u);  // every format, with or without VNNI and BF16
+  for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) EXPECT_TRUE(nn::panel_kernel_for(format));
 #elif (defined(__AVX2__) && defined(__FMA__) || defined(__aarch64__)) && (defined(__GNUC__) || defined(__clang__))
   EXPECT_EQ(nn::kPanelOutputs, 2 * xsimd::batch<float>::size);
   for (auto format : {nn::WeightFormat::f32, nn::WeightFormat::bf16, nn::WeightFormat::i8}) EXPECT_TRUE(nn::panel_kernel_for(format));
@@ -681,6 +679,19 @@ TEST(LinearFormats, IsaKernelsInUse) {
   EXPECT_TRUE(nn::panel_quantises_inputs(nn::WeightFormat::i8));  // vpmaddubsw
   EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::bf16));
   EXPECT_STREQ(nn::linear_kernel_name(), "panels16 avx2+fma (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)");
+#endif
+#if defined(__AVX512F__) && defined(__AVX512BW__) && !defined(PAMOR_NN_PORTABLE_ONLY)
+  EXPECT_TRUE(nn::panel_quantises_inputs(nn::WeightFormat::i8));  // vpdpbusd or vpmaddubsw
+#if defined(__AVX512BF16__)
+  EXPECT_TRUE(nn::panel_quantises_inputs(nn::WeightFormat::bf16));  // vdpbf16ps
+#else
+  EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::bf16));  // widened to fp32
+#endif
+#if !defined(__AVX512VNNI__) && !defined(__AVX512BF16__)
+  EXPECT_STREQ(nn::linear_kernel_name(), "panels32 avx512 (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)");
+#elif defined(__AVX512VNNI__) && !defined(__AVX512BF16__)
+  EXPECT_STREQ(nn::linear_kernel_name(), "panels32 avx512 (fp32 fma, bf16 widened to fp32, int8 vpdpbusd)");
+#endif
 #endif
 #if defined(__AVX512VNNI__) && defined(__AVX512BW__)
   EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::i8));

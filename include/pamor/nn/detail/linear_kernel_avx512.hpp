@@ -119,12 +119,14 @@ inline void for_prepared_groups(const float* x, float* y, F&& f) noexcept {
   });
 }
 
-#if defined(PAMOR_NN_VNNI512)
+// The int8 input quantisation is shared with the int8 panels, which exist without VNNI too
+// (vpmaddubsw, linear_panels_avx512.hpp): it needs AVX-512F/BW only.
 
 /// Bytes per quantised input row: In rounded up to whole 64-byte vectors, the padding zero.
 template <std::size_t In> inline constexpr std::size_t kI8Stride = (In + 63) / 64 * 64;
 
-/// Quantises one row (see the top of this file); returns its scale, sets 128 * sum of q.
+/// Quantises one row (see the top of this file); returns its scale, sets 128 * sum of q (what
+/// vpdpbusd's w + 128 adds; the vpmaddubsw panels multiply the signed weights and ignore it).
 template <std::size_t In> inline float quantise_row(const float* x, std::int8_t* q, std::int32_t& offset) noexcept {
   constexpr std::size_t kFull = In / 16 * 16;
   constexpr __mmask16 kTail = __mmask16((1u << (In % 16)) - 1u);
@@ -160,7 +162,7 @@ template <std::size_t In> inline float quantise_row(const float* x, std::int8_t*
   return m / 127.0f;
 }
 
-/// Rows of inputs quantised for vpdpbusd (on the caller's stack: Rows x kI8Stride bytes + 8 per row).
+/// Rows of inputs quantised for vpdpbusd or vpmaddubsw (on the caller's stack: Rows x kI8Stride bytes + 8 per row).
 template <std::size_t Rows, std::size_t In> struct QuantisedRows {
   alignas(64) std::int8_t q[Rows * kI8Stride<In>];
   float scale[Rows];
@@ -169,6 +171,8 @@ template <std::size_t Rows, std::size_t In> struct QuantisedRows {
     for (std::size_t r = 0; r < Rows; ++r) scale[r] = quantise_row<In>(x + r * In, q + r * kI8Stride<In>, offset[r]);
   }
 };
+
+#if defined(PAMOR_NN_VNNI512)
 
 /// dots[o * R + r] = sum_i (w[o][i] + 128) * q[r][i] for O weight rows from w and R quantised rows.
 template <std::size_t O, std::size_t R, std::size_t In>

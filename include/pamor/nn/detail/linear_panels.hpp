@@ -8,8 +8,10 @@
 //   linear_panels<Rows, In, Out>(w, x, y, pool)   the product on weights in this build's panels
 //
 // The choice is made at compile time, from the target flags (cmake/PamorSimd.cmake):
-//   AVX-512F + BW      panels of 32 (linear_panels_avx512.hpp): fp32; bf16 with AVX512-BF16;
-//                      int8 with AVX512-VNNI (both round or quantise the inputs)
+//   AVX-512F + BW      panels of 32 (linear_panels_avx512.hpp): fp32; bf16 on vdpbf16ps with
+//                      AVX512-BF16 (rounding the inputs), widened to fp32 otherwise; int8 on
+//                      vpdpbusd with AVX512-VNNI, on vpmaddubsw otherwise (both quantising the
+//                      inputs, with the same results)
 //   AVX2 + FMA         panels of 16 (linear_panels_vector.hpp): fp32 and bf16 in fp32; int8 on
 //                      vpdpbusd with AVX-VNNI, on vpmaddubsw otherwise (both quantising the
 //                      inputs, as AVX512-VNNI, with the same results)
@@ -43,18 +45,7 @@ inline constexpr WeightLayout kPanelLayout = panel_layout_of(kPanelOutputs);
 
 /// Whether this build has a panel kernel for format f.
 inline constexpr bool panel_kernel_for(WeightFormat f) noexcept {
-#if defined(PAMOR_NN_PANELS512)
-  switch (f) {
-    case WeightFormat::f32: return true;
-#if defined(PAMOR_NN_BF16DOT512)
-    case WeightFormat::bf16: return true;
-#endif
-#if defined(PAMOR_NN_VNNI512)
-    case WeightFormat::i8: return true;
-#endif
-    default: return false;
-  }
-#elif defined(PAMOR_NN_PANELS_VECTOR)
+#if defined(PAMOR_NN_PANELS512) || defined(PAMOR_NN_PANELS_VECTOR)
   (void)f;
   return true;
 #else
@@ -63,11 +54,14 @@ inline constexpr bool panel_kernel_for(WeightFormat f) noexcept {
 #endif
 }
 
-/// Whether this build's panel kernel for format f rounds or quantises the inputs too (AVX-512
-/// bf16 and int8, int8 on NEON sdot and on AVX2) rather than multiplying them as they are, in fp32.
+/// Whether this build's panel kernel for format f rounds or quantises the inputs too (bf16 on
+/// AVX512-BF16; int8 on AVX-512, on AVX2 and on NEON sdot) rather than multiplying them as they
+/// are, in fp32.
 inline constexpr bool panel_quantises_inputs(WeightFormat f) noexcept {
-#if defined(PAMOR_NN_PANELS512)
-  return f != WeightFormat::f32 && panel_kernel_for(f);
+#if defined(PAMOR_NN_PANELS512) && defined(PAMOR_NN_BF16DOT512)
+  return f != WeightFormat::f32;
+#elif defined(PAMOR_NN_PANELS512)
+  return f == WeightFormat::i8;  // vpdpbusd or vpmaddubsw; bf16 widened to fp32
 #elif defined(PAMOR_NN_INT_DOTS)
   return f == WeightFormat::i8;  // NEON sdot, AVX2 (vpdpbusd or vpmaddubsw)
 #else
@@ -98,9 +92,11 @@ inline const char* linear_kernel_name() noexcept {
 #if defined(PAMOR_NN_PANELS512) && defined(PAMOR_NN_VNNI512) && defined(PAMOR_NN_BF16DOT512)
   return "panels32 avx512 (fp32 fma, bf16 vdpbf16ps, int8 vpdpbusd)";
 #elif defined(PAMOR_NN_PANELS512) && defined(PAMOR_NN_VNNI512)
-  return "panels32 avx512 (fp32 fma, int8 vpdpbusd; bf16 rows)";
+  return "panels32 avx512 (fp32 fma, bf16 widened to fp32, int8 vpdpbusd)";
+#elif defined(PAMOR_NN_PANELS512) && defined(PAMOR_NN_BF16DOT512)
+  return "panels32 avx512 (fp32 fma, bf16 vdpbf16ps, int8 vpmaddubsw)";
 #elif defined(PAMOR_NN_PANELS512)
-  return "panels32 avx512 (fp32 fma; bf16, int8 rows)";
+  return "panels32 avx512 (fp32 fma, bf16 widened to fp32, int8 vpmaddubsw)";
 #elif defined(PAMOR_NN_PANELS_VECTOR) && defined(PAMOR_NN_SDOT_NEON)
   return "panels8 neon (fp32 fma, bf16 widened to fp32, int8 sdot)";
 #elif defined(PAMOR_NN_PANELS_VECTOR) && XSIMD_WITH_NEON64

@@ -27,6 +27,13 @@
 // a sequential sum; int8: exact integer dot products), only the order of the fp32 additions differs.
 // Shapes with Out % 32 != 0 or In % G != 0 stay in rows.
 //
+// Every AVX-512F/BW build multiplies all three formats in these panels, from the same bytes, so
+// translation units built with and without VNNI or BF16 share them:
+//   bf16  vdpbf16ps with AVX512-BF16 (inputs rounded to bf16); otherwise widened to fp32 by a shift
+//         and a mask and multiplied by the inputs as they are (Skylake to Ice Lake);
+//   int8  vpdpbusd with AVX512-VNNI; otherwise vpmaddubsw + vpmaddwd on the weights' magnitudes and
+//         sign-adjusted inputs (Skylake-SP / X), the same exact integer sums, so the same floats.
+//
 // The accumulating instructions are written as one-line inline asm: GCC 12 spills half of the
 // 20 vpdpbusd / vdpbf16ps accumulators of a block to the stack when given the intrinsics, and folds
 // the broadcast into every FMA (two loads per FMA); either costs a third of the streaming rate.
@@ -104,14 +111,91 @@ struct PanelBf16 {
 };
 #endif
 
+#if !defined(PAMOR_NN_BF16DOT512)
+/// bf16 without AVX512-BF16 (Skylake to Ice Lake): each 64-byte vector, 16 outputs' pairs, is
+/// widened to two fp32 vectors by a shift and a mask (bf16 is the top half of an fp32), each
+/// multiplied by its own input of the pair, as they are. So these give the fp32 arithmetic of the
+/// row kernels on the bf16 weights, not vdpbf16ps' rounded inputs, from the same panels.
+struct PanelBf16Widened {
+  using Acc = __m512;
+  static constexpr std::size_t kGroup = 2;
+  struct Weights {
+    __m512 first, second;  // element 0 (low half of each lane) and element 1 of every output's pair
+  };
+  struct Inputs {
+    __m512 first, second;
+  };
+  static Acc zero() noexcept { return _mm512_setzero_ps(); }
+  /// x: the rows as given (stride In); no preparation.
+  static Inputs broadcast(const float* row, std::size_t g) noexcept {
+    return {_mm512_set1_ps(row[2 * g]), _mm512_set1_ps(row[2 * g + 1])};
+  }
+  static void accumulate(Acc& acc, const Weights& w, const Inputs& x) noexcept {
+    fma_into(acc, w.first, x.first);
+    fma_into(acc, w.second, x.second);
+  }
+  static Weights load(const unsigned char* p) noexcept {
+    const __m512i v = _mm512_loadu_si512(p);
+    return {_mm512_castsi512_ps(_mm512_slli_epi32(v, 16)), _mm512_castsi512_ps(_mm512_and_si512(v, _mm512_set1_epi32(-65536)))};
+  }
+};
+#endif
+
 #if defined(PAMOR_NN_VNNI512)
 struct PanelI8 {
   using Acc = __m512i;
   static constexpr std::size_t kGroup = 4;
+  /// The dots are sum (w + 128) q: 128 sum q (QuantisedRows::offset) is taken off after.
+  static constexpr bool kOffset = true;
   static Acc zero() noexcept { return _mm512_setzero_si512(); }
   static __m512i broadcast(const std::int8_t* row, std::size_t g) noexcept { return _mm512_set1_epi32(load_i32(row + 4 * g)); }
   static void accumulate(Acc& acc, __m512i w, __m512i x) noexcept { dpbusd_into(acc, w, x); }
   static __m512i load(const unsigned char* p) noexcept { return _mm512_loadu_si512(p); }
+};
+#else
+/// acc += vpmaddwd(vpmaddubsw(magnitude, x with the weights' signs), 1): the 4 products of every
+/// lane, added in pairs into int16 (exact: below), then the pairs into the int32 accumulator.
+/// AVX-512 has no vpsignb, so the signs come from a blend of the input and its negation under the
+/// mask of negative weights. One asm block, for the reason at the top of this file.
+inline void maddubs_into(__m512i& acc, __m512i magnitude, __mmask64 negative, __m512i x, __m512i negated_x, __m512i ones) noexcept {
+  __m512i t;
+  __asm__("vpblendmb %[nx], %[x], %[t]%{%[neg]%}\n\t"
+          "vpmaddubsw %[t], %[mag], %[t]\n\t"
+          "vpmaddwd %[ones], %[t], %[t]\n\t"
+          "vpaddd %[t], %[acc], %[acc]"
+          : [acc] "+v"(acc), [t] "=&v"(t)
+          : [mag] "v"(magnitude), [neg] "Yk"(negative), [x] "v"(x), [nx] "v"(negated_x), [ones] "v"(ones));
+}
+
+/// int8 without AVX512-VNNI (Skylake-SP / X): the same panels (w + 128, for vpdpbusd) and the same
+/// quantised inputs, on AVX-512BW's byte multiply-add. vpmaddubsw multiplies unsigned by signed
+/// bytes and adds pairs into int16 with saturation, so the unsigned operand is the weights'
+/// magnitude |w| <= 128 and the signed one the input with the weight's sign, |q| <= 127: a pair is
+/// at most 2 * 128 * 127 = 32512 and never saturates. The dots are the exact sum w q (no offset to
+/// take off), the integers vpdpbusd gives after its correction, so the same floats.
+struct PanelI8Maddubs {
+  using Acc = __m512i;
+  static constexpr std::size_t kGroup = 4;
+  static constexpr bool kOffset = false;
+  struct Weights {
+    __m512i magnitude;  // |w| as unsigned bytes (-128 -> 128)
+    __mmask64 negative;
+  };
+  struct Inputs {
+    __m512i x, negated;  // 4 quantised inputs in every lane, and -x
+  };
+  static Acc zero() noexcept { return _mm512_setzero_si512(); }
+  static Inputs broadcast(const std::int8_t* row, std::size_t g) noexcept {
+    const __m512i x = _mm512_set1_epi32(load_i32(row + 4 * g));
+    return {x, _mm512_sub_epi8(_mm512_setzero_si512(), x)};
+  }
+  static void accumulate(Acc& acc, const Weights& w, const Inputs& x) noexcept {
+    maddubs_into(acc, w.magnitude, w.negative, x.x, x.negated, _mm512_set1_epi16(1));
+  }
+  static Weights load(const unsigned char* p) noexcept {
+    const __m512i w = _mm512_xor_si512(_mm512_loadu_si512(p), _mm512_set1_epi8(-128));  // w + 128 -> w
+    return {_mm512_abs_epi8(w), _mm512_movepi8_mask(w)};
+  }
 };
 #endif
 
@@ -189,7 +273,18 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
       simd::run_output_rows<4 * In * Out, Out, kPanelOutputs>(rows, pool);
       break;
     }
-#if defined(PAMOR_NN_BF16DOT512)
+#if !defined(PAMOR_NN_BF16DOT512)
+    case WeightFormat::bf16: {
+      auto rows = [&](std::size_t begin, std::size_t end) noexcept {
+        panels_against_rows<PanelBf16Widened, Rows, In, In>(w, x, begin / kPanelOutputs, end / kPanelOutputs,
+                                                        [&](const auto& acc, std::size_t p, std::size_t r0) {
+          store_panel<Out>(acc, lw.bias, y, p, r0);
+        });
+      };
+      simd::run_output_rows<2 * In * Out, Out, kPanelOutputs>(rows, pool);
+      break;
+    }
+#else
     case WeightFormat::bf16: {
       for_prepared_groups<Bf16Rows, Rows, In, Out, 2 * kBf16Stride<In>>(x, y, [&](const auto& xb, float* yg, auto group_rows) {
         constexpr std::size_t GR = decltype(group_rows)::value;
@@ -204,20 +299,25 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
       break;
     }
 #endif
-#if defined(PAMOR_NN_VNNI512)
     case WeightFormat::i8: {
+#if defined(PAMOR_NN_VNNI512)
+      using PanelInt8 = PanelI8;
+#else
+      using PanelInt8 = PanelI8Maddubs;
+#endif
       for_prepared_groups<QuantisedRows, Rows, In, Out, kI8Stride<In>>(x, y, [&](const auto& xq, float* yg, auto group_rows) {
         constexpr std::size_t GR = decltype(group_rows)::value;
         auto rows = [&](std::size_t begin, std::size_t end) noexcept {
-          panels_against_rows<PanelI8, GR, In, kI8Stride<In>>(w, xq.q, begin / kPanelOutputs, end / kPanelOutputs,
+          panels_against_rows<PanelInt8, GR, In, kI8Stride<In>>(w, xq.q, begin / kPanelOutputs, end / kPanelOutputs,
                                                [&](const auto& acc, std::size_t p, std::size_t r0) {
             constexpr std::size_t R = std::extent_v<std::remove_reference_t<decltype(acc[0])>>;
             const std::size_t o = p * kPanelOutputs;
             const __m512 b0 = bias_of(lw.bias, o), b1 = bias_of(lw.bias, o + 16);
             const __m512 s0 = _mm512_loadu_ps(lw.row_scale + o), s1 = _mm512_loadu_ps(lw.row_scale + o + 16);
             for (std::size_t r = 0; r < R; ++r) {
-              // float(dot - 128 sum q) * (s[r] * row_scale[o]) + bias[o], as the row kernel.
-              const __m512i off = _mm512_set1_epi32(xq.offset[r0 + r]);
+              // float(sum w q) * (s[r] * row_scale[o]) + bias[o], as the row kernel; vpdpbusd's
+              // dots are sum (w + 128) q, from which 128 sum q is taken off.
+              const __m512i off = _mm512_set1_epi32(PanelInt8::kOffset ? xq.offset[r0 + r] : 0);
               const __m512 s = _mm512_set1_ps(xq.scale[r0 + r]);
               const __m512 d0 = _mm512_cvtepi32_ps(_mm512_sub_epi32(acc[0][r], off));
               const __m512 d1 = _mm512_cvtepi32_ps(_mm512_sub_epi32(acc[1][r], off));
@@ -230,8 +330,6 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
       });
       break;
     }
-#endif
-    default: break;  // never rearranged on this build (linear_panels.hpp: panel_kernel_for)
   }
 }
 
