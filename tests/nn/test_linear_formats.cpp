@@ -3,8 +3,8 @@
 // the paper's sizes (every row count the model uses, inputs with and without a scalar tail).
 //
 // Both kernels are checked on every build: the portable one (linear_forward_portable) against the
-// weights exactly, and what linear_forward runs, which on a target with AVX512-BF16 / VNNI rounds
-// the inputs to bf16 or quantises them to int8 (linear_kernel_avx512.hpp): against the same loop
+// weights exactly, and what linear_forward runs, which on AVX-512 quantises int8's inputs (and with
+// AVX512-BF16 rounds bf16's; linear_kernel_avx512.hpp): against the same loop
 // over inputs rounded / quantised by the rule that header documents, re-implemented here in
 // scalar code, and, loosely, against the unrounded inputs.
 #include <gtest/gtest.h>
@@ -425,7 +425,7 @@ TEST(LinearPanels, MatchTheReferenceAtTheModelsShapes) {
 // though `pamor quantize` writes |q| <= 127) and of 127 against inputs quantised to +-127, so that
 // every pair of products is +-32512 or +-32385, next to int16's limit where vpmaddubsw adds pairs.
 // Exact integer sums give the documented rule to fp32 rounding; a pair that saturated would be off
-// by 1 % or more. In panels where this build has int8 panels, otherwise through its row kernel.
+// by 1 % or more. Through the row kernel, and in panels where this build has int8 panels.
 TEST(LinearFormats, Int8ExtremesAreExact) {
   constexpr std::size_t kIn = 64, kOut = 32, kRows = 3;
   RandomLinear lin(kIn, kOut, 62);
@@ -445,15 +445,19 @@ TEST(LinearFormats, Int8ExtremesAreExact) {
   const nn::LinearWeights rows = lin.view(nn::WeightFormat::i8);
   std::optional<PanelCopy> packed;
   if (nn::panels_available(nn::WeightFormat::i8, kIn, kOut)) packed.emplace(rows, kIn, kOut);
-  const nn::LinearWeights& w = packed ? packed->view : rows;
-  std::printf("int8 extremes through %s\n", packed ? "panels" : "rows");
-  std::vector<float> y(kRows * kOut);
-  nn::Linear<kIn, kOut>(w).forward<kRows>(x.data(), y.data());
-  const std::vector<double> want = kernel_reference(w, x.data(), kRows, kIn, kOut);
-  for (std::size_t k = 0; k < y.size(); ++k)
-    EXPECT_NEAR(y[k], want[k], 1e-5 * (1.0 + std::abs(want[k]))) << "row " << k / kOut << " output " << k % kOut;
-  // Row 0, output 0: 64 products of (-128) (-127), times the two scales.
-  EXPECT_NEAR(y[0], 64.0 * 128 * 127 * (1.5 / 127) * lin.scale[0] + lin.bias[0], 1e-5 * std::abs(y[0]));
+  std::printf("int8 extremes through rows (%s kernel)%s\n", nn::linear_uses_isa_kernel(nn::WeightFormat::i8) ? "ISA" : "portable",
+              packed ? " and panels" : "");
+  for (const nn::LinearWeights* w : {&rows, packed ? &packed->view : static_cast<const nn::LinearWeights*>(nullptr)}) {
+    if (!w) continue;
+    const char* where = w->layout == nn::WeightLayout::rows ? "rows" : "panels";
+    std::vector<float> y(kRows * kOut);
+    nn::Linear<kIn, kOut>(*w).forward<kRows>(x.data(), y.data());
+    const std::vector<double> want = kernel_reference(*w, x.data(), kRows, kIn, kOut);
+    for (std::size_t k = 0; k < y.size(); ++k)
+      EXPECT_NEAR(y[k], want[k], 1e-5 * (1.0 + std::abs(want[k]))) << where << ": row " << k / kOut << " output " << k % kOut;
+    // Row 0, output 0: 64 products of (-128) (-127), times the two scales.
+    EXPECT_NEAR(y[0], 64.0 * 128 * 127 * (1.5 / 127) * lin.scale[0] + lin.bias[0], 1e-5 * std::abs(y[0])) << where;
+  }
 }
 
 // The quantisation edges of Int8InputQuantisationEdges, for weights in panels: a row of zeros gives
@@ -662,7 +666,7 @@ TEST(ThreadPool, AWorkerDescheduledMidItemHoldsUpOneJobThenTheCallerGoesOnAlone)
 TEST(LinearFormats, IsaKernelsInUse) {
   std::printf("bf16: %s kernel, int8: %s kernel; panels quantise: bf16 %s, int8 %s\n",
               nn::linear_uses_isa_kernel(nn::WeightFormat::bf16) ? "AVX512-BF16" : "portable",
-              nn::linear_uses_isa_kernel(nn::WeightFormat::i8) ? "AVX512-VNNI" : "portable",
+              nn::linear_uses_isa_kernel(nn::WeightFormat::i8) ? "AVX-512 integer" : "portable",
               nn::panel_quantises_inputs(nn::WeightFormat::bf16) ? "yes" : "no", nn::panel_quantises_inputs(nn::WeightFormat::i8) ? "yes" : "no");
   EXPECT_FALSE(nn::linear_uses_isa_kernel(nn::WeightFormat::f32));
   EXPECT_FALSE(nn::panel_quantises_inputs(nn::WeightFormat::f32));
@@ -693,8 +697,8 @@ TEST(LinearFormats, IsaKernelsInUse) {
   EXPECT_STREQ(nn::linear_kernel_name(), "panels32 avx512 (fp32 fma, bf16 widened to fp32, int8 vpdpbusd)");
 #endif
 #endif
-#if defined(__AVX512VNNI__) && defined(__AVX512BW__)
-  EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::i8));
+#if defined(__AVX512F__) && defined(__AVX512BW__) && !defined(PAMOR_NN_PORTABLE_ONLY)
+  EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::i8));  // vpdpbusd, or vpmaddubsw without VNNI
 #endif
 #if defined(__AVX512BF16__) && defined(__AVX512BW__)
   EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::bf16));

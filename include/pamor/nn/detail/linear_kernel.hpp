@@ -300,8 +300,8 @@ inline void linear_format(const LinearWeights& lw, const float* x, float* y, Thr
 /// Whether linear_forward multiplies weights of format f with an ISA-specific kernel
 /// (linear_kernel_avx512.hpp) rather than the portable one.
 inline constexpr bool linear_uses_isa_kernel(WeightFormat f) noexcept {
-#if defined(PAMOR_NN_VNNI512)
-  if (f == WeightFormat::i8) return true;
+#if defined(PAMOR_NN_KERNELS512)
+  if (f == WeightFormat::i8) return true;  // vpdpbusd with VNNI, vpmaddubsw without
 #endif
 #if defined(PAMOR_NN_BF16DOT512)
   if (f == WeightFormat::bf16) return true;
@@ -343,7 +343,7 @@ inline void linear_forward(const LinearWeights& w, const float* x, float* y, Thr
   static_assert(Rows > 0 && In > 0 && Out > 0, "a Linear needs at least one row, input and output");
   if constexpr (kPanelOutputs > 0 && Out % (kPanelOutputs > 0 ? kPanelOutputs : 1) == 0)
     if (w.layout == kPanelLayout) return linear_panels<Rows, In, Out>(w, x, y, pool);
-#if defined(PAMOR_NN_VNNI512)
+#if defined(PAMOR_NN_KERNELS512)
   if (w.format == WeightFormat::i8) return avx512::linear_i8<Rows, In, Out>(w, x, y, pool);
 #endif
 #if defined(PAMOR_NN_BF16DOT512)

@@ -1,6 +1,6 @@
 // The Linear kernels for bf16 and int8 weights on AVX-512's dot-product instructions.
 //
-//   avx512::linear_i8<Rows, In, Out>(weights, x, y, pool)     needs AVX512-VNNI (PAMOR_NN_VNNI512)
+//   avx512::linear_i8<Rows, In, Out>(weights, x, y, pool)     AVX-512F/BW (vpdpbusd with AVX512-VNNI)
 //   avx512::linear_bf16<Rows, In, Out>(weights, x, y, pool)   needs AVX512-BF16 (PAMOR_NN_BF16DOT512)
 //
 // linear_kernel.hpp's portable kernel widens every narrow weight to fp32 and spends one FMA per
@@ -14,6 +14,8 @@
 //         weights go in as w + 128 (one xor per weight vector) and the dot product is corrected by
 //         128 * sum_i q[r][i], computed with the quantisation. The integer sums are exact, so the
 //         only roundings are   y = float(sum_i w[o][i] q[r][i]) * (s[r] * row_scale[o]) + bias[o].
+//         Without VNNI (Skylake-SP / X) the same sums come from `vpmaddubsw` + `vpmaddwd`
+//         (maddubs_into, below), so every AVX-512 CPU gives the same int8 results.
 //   bf16  `vdpbf16ps`: the inputs are rounded to bf16 (round to nearest even) once per call and
 //         every instruction adds two products per lane to an fp32 accumulator.
 //
@@ -172,7 +174,26 @@ template <std::size_t Rows, std::size_t In> struct QuantisedRows {
   }
 };
 
+/// acc += vpmaddwd(vpmaddubsw(magnitude, x with the weights' signs), 1), for AVX-512 without VNNI:
+/// the 4 products of every int32 lane, added in pairs into int16, then the pairs into acc.
+/// vpmaddubsw multiplies unsigned by signed bytes with int16 saturation, so the unsigned operand
+/// is |w| <= 128 and the signed one q carrying w's sign (|q| <= 127): a pair is at most
+/// 2 * 128 * 127 = 32512 and never saturates, and the sums are exactly vpdpbusd's after its
+/// correction. AVX-512 has no vpsignb: the signs come from blending q and -q under the mask of
+/// negative weights. One asm block: given the intrinsics, GCC 12 spills accumulators.
+inline void maddubs_into(__m512i& acc, __m512i magnitude, __mmask64 negative, __m512i x, __m512i negated_x, __m512i ones) noexcept {
+  __m512i t;
+  __asm__("vpblendmb %[nx], %[x], %[t]%{%[neg]%}\n\t"
+          "vpmaddubsw %[t], %[mag], %[t]\n\t"
+          "vpmaddwd %[ones], %[t], %[t]\n\t"
+          "vpaddd %[t], %[acc], %[acc]"
+          : [acc] "+v"(acc), [t] "=&v"(t)
+          : [mag] "v"(magnitude), [neg] "Yk"(negative), [x] "v"(x), [nx] "v"(negated_x), [ones] "v"(ones));
+}
+
 #if defined(PAMOR_NN_VNNI512)
+/// vpdpbusd's dots are sum (w + 128) q: QuantisedRows::offset (128 sum q) is taken off after.
+inline constexpr bool kI8DotsOffset = true;
 
 /// dots[o * R + r] = sum_i (w[o][i] + 128) * q[r][i] for O weight rows from w and R quantised rows.
 template <std::size_t O, std::size_t R, std::size_t In>
@@ -205,6 +226,49 @@ inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* do
   lane_sums<I32Lanes>(acc, dots);
 }
 
+#else
+inline constexpr bool kI8DotsOffset = false;
+
+/// dots[o * R + r] = sum_i w[o][i] * q[r][i] for O weight rows from w and R quantised rows
+/// (vpmaddubsw, maddubs_into).
+template <std::size_t O, std::size_t R, std::size_t In>
+inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* dots) noexcept {
+  constexpr std::size_t kS = kI8Stride<In>, kFull = In / 64, kTail = In % 64;
+  const __m512i ones = _mm512_set1_epi16(1);
+  __m512i acc[O * R];
+  for (auto& a : acc) a = _mm512_setzero_si512();
+  auto step = [&](const __m512i (&wv)[O], std::size_t c) {
+    __m512i magnitude[O];
+    __mmask64 negative[O];
+    for (std::size_t o = 0; o < O; ++o) {
+      magnitude[o] = _mm512_abs_epi8(wv[o]);  // -128 -> 128 as an unsigned byte
+      negative[o] = _mm512_movepi8_mask(wv[o]);
+    }
+    for (std::size_t r = 0; r < R; ++r) {
+      const __m512i xv = in_register(_mm512_load_si512(xq + r * kS + c * 64));
+      const __m512i nx = _mm512_sub_epi8(_mm512_setzero_si512(), xv);
+      for (std::size_t o = 0; o < O; ++o) maddubs_into(acc[o * R + r], magnitude[o], negative[o], xv, nx, ones);
+    }
+  };
+  for (std::size_t c = 0; c < kFull; ++c) {
+    __m512i wv[O];
+    for (std::size_t o = 0; o < O; ++o) {
+      prefetch_block<O>(w, c, o);
+      wv[o] = _mm512_loadu_si512(w + o * In + c * 64);
+    }
+    step(wv, c);
+  }
+  if constexpr (kTail > 0) {
+    // Masked-off weights read as 0 and meet zero padding: they add nothing.
+    constexpr __mmask64 kMask = (__mmask64(1) << kTail) - 1;
+    __m512i wv[O];
+    for (std::size_t o = 0; o < O; ++o) wv[o] = _mm512_maskz_loadu_epi8(kMask, w + o * In + kFull * 64);
+    step(wv, kFull);
+  }
+  lane_sums<I32Lanes>(acc, dots);
+}
+#endif
+
 /// y (Rows x Out) from int8 weights (row_scale required) with the inputs quantised per row.
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
@@ -222,7 +286,7 @@ inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadP
             const std::size_t o = o0 + k;
             const float b = lw.bias ? lw.bias[o] : 0.0f;
             for (std::size_t r = 0; r < R; ++r)
-              yg[(r0 + r) * Out + o] = float(dots[k * R + r] - xq.offset[r0 + r]) * (xq.scale[r0 + r] * lw.row_scale[o]) + b;
+              yg[(r0 + r) * Out + o] = float(dots[k * R + r] - (kI8DotsOffset ? xq.offset[r0 + r] : 0)) * (xq.scale[r0 + r] * lw.row_scale[o]) + b;
           }
         });
       });
@@ -230,8 +294,6 @@ inline void linear_i8(const LinearWeights& lw, const float* x, float* y, ThreadP
     simd::run_output_rows<In * Out, Out, kOutBlock>(rows, pool);
   });
 }
-
-#endif  // PAMOR_NN_VNNI512
 
 #if defined(PAMOR_NN_BF16DOT512)
 

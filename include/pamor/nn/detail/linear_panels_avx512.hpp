@@ -145,38 +145,21 @@ struct PanelBf16Widened {
 struct PanelI8 {
   using Acc = __m512i;
   static constexpr std::size_t kGroup = 4;
-  /// The dots are sum (w + 128) q: 128 sum q (QuantisedRows::offset) is taken off after.
-  static constexpr bool kOffset = true;
+  static constexpr bool kOffset = kI8DotsOffset;  // true: sum (w + 128) q
   static Acc zero() noexcept { return _mm512_setzero_si512(); }
   static __m512i broadcast(const std::int8_t* row, std::size_t g) noexcept { return _mm512_set1_epi32(load_i32(row + 4 * g)); }
   static void accumulate(Acc& acc, __m512i w, __m512i x) noexcept { dpbusd_into(acc, w, x); }
   static __m512i load(const unsigned char* p) noexcept { return _mm512_loadu_si512(p); }
 };
 #else
-/// acc += vpmaddwd(vpmaddubsw(magnitude, x with the weights' signs), 1): the 4 products of every
-/// lane, added in pairs into int16 (exact: below), then the pairs into the int32 accumulator.
-/// AVX-512 has no vpsignb, so the signs come from a blend of the input and its negation under the
-/// mask of negative weights. One asm block, for the reason at the top of this file.
-inline void maddubs_into(__m512i& acc, __m512i magnitude, __mmask64 negative, __m512i x, __m512i negated_x, __m512i ones) noexcept {
-  __m512i t;
-  __asm__("vpblendmb %[nx], %[x], %[t]%{%[neg]%}\n\t"
-          "vpmaddubsw %[t], %[mag], %[t]\n\t"
-          "vpmaddwd %[ones], %[t], %[t]\n\t"
-          "vpaddd %[t], %[acc], %[acc]"
-          : [acc] "+v"(acc), [t] "=&v"(t)
-          : [mag] "v"(magnitude), [neg] "Yk"(negative), [x] "v"(x), [nx] "v"(negated_x), [ones] "v"(ones));
-}
-
 /// int8 without AVX512-VNNI (Skylake-SP / X): the same panels (w + 128, for vpdpbusd) and the same
-/// quantised inputs, on AVX-512BW's byte multiply-add. vpmaddubsw multiplies unsigned by signed
-/// bytes and adds pairs into int16 with saturation, so the unsigned operand is the weights'
-/// magnitude |w| <= 128 and the signed one the input with the weight's sign, |q| <= 127: a pair is
-/// at most 2 * 128 * 127 = 32512 and never saturates. The dots are the exact sum w q (no offset to
-/// take off), the integers vpdpbusd gives after its correction, so the same floats.
+/// quantised inputs, on AVX-512BW's byte multiply-add (maddubs_into, linear_kernel_avx512.hpp:
+/// exact, never saturating). The dots are the exact sum w q (no offset to take off), the integers
+/// vpdpbusd gives after its correction, so the same floats.
 struct PanelI8Maddubs {
   using Acc = __m512i;
   static constexpr std::size_t kGroup = 4;
-  static constexpr bool kOffset = false;
+  static constexpr bool kOffset = kI8DotsOffset;  // false: sum w q
   struct Weights {
     __m512i magnitude;  // |w| as unsigned bytes (-128 -> 128)
     __mmask64 negative;
