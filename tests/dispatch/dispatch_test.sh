@@ -106,8 +106,8 @@ fi
 # 5. int8 with and without VNNI, at each vector width: vpmaddubsw and vpdpbusd make the same exact
 #    integer sums from the same panels and quantised inputs, and everything else is the same code,
 #    so the two variants' int8 rollouts are byte for byte the same (and differ from fp32's: the int8
-#    kernels really ran). AVX2: avx2 against avx2-vnni; AVX-512: avx512 against avx512-vnni (only
-#    where the build has both: scripts/dispatch-check.sh builds neither AVX-512 one).
+#    kernels really ran). AVX2: avx2 against avx2-vnni; AVX-512: avx512 against avx512-vnni and
+#    avx512-bf16 (an int8 model has no bf16 weights), each pair where the build has both.
 int8_model=""
 gen() { env PAMOR_CPU=$1 "$pamor" generate --model "$2" --prompt "wave right hand" --valence 0.5 --arousal 0.5 \
           --seconds 1.2 --seed 7 --out "$3" >/dev/null 2>&1; }
@@ -129,6 +129,7 @@ same_int8() {
 }
 same_int8 avx2 avx2-vnni
 same_int8 avx512 avx512-vnni
+same_int8 avx512 avx512-bf16
 
 # 6. Under qemu, on CPUs with fewer instructions than this one.
 if [ -z "$qemu" ] || [ ! -x "$qemu" ]; then
