@@ -191,52 +191,33 @@ inline void maddubs_into(__m512i& acc, __m512i magnitude, __mmask64 negative, __
           : [mag] "v"(magnitude), [neg] "Yk"(negative), [x] "v"(x), [nx] "v"(negated_x), [ones] "v"(ones));
 }
 
+/// vpdpbusd's dots are sum (w + 128) q, so QuantisedRows::offset (128 sum q) is taken off after;
+/// vpmaddubsw's are sum w q.
 #if defined(PAMOR_NN_VNNI512)
-/// vpdpbusd's dots are sum (w + 128) q: QuantisedRows::offset (128 sum q) is taken off after.
 inline constexpr bool kI8DotsOffset = true;
-
-/// dots[o * R + r] = sum_i (w[o][i] + 128) * q[r][i] for O weight rows from w and R quantised rows.
-template <std::size_t O, std::size_t R, std::size_t In>
-inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* dots) noexcept {
-  constexpr std::size_t kS = kI8Stride<In>, kFull = In / 64, kTail = In % 64;
-  const __m512i flip = _mm512_set1_epi8(-128);  // w ^ 0x80 = w + 128 as an unsigned byte
-  __m512i acc[O * R];
-  for (auto& a : acc) a = _mm512_setzero_si512();
-  auto step = [&](const __m512i (&wv)[O], std::size_t c) {
-    for (std::size_t r = 0; r < R; ++r) {
-      const __m512i xv = in_register(_mm512_load_si512(xq + r * kS + c * 64));
-      for (std::size_t o = 0; o < O; ++o) acc[o * R + r] = _mm512_dpbusd_epi32(acc[o * R + r], wv[o], xv);
-    }
-  };
-  for (std::size_t c = 0; c < kFull; ++c) {
-    __m512i wv[O];
-    for (std::size_t o = 0; o < O; ++o) {
-      prefetch_block<O>(w, c, o);
-      wv[o] = _mm512_xor_si512(_mm512_loadu_si512(w + o * In + c * 64), flip);
-    }
-    step(wv, c);
-  }
-  if constexpr (kTail > 0) {
-    // Masked-off weights read as 0 (128 after the flip) and meet zero padding: they add nothing.
-    constexpr __mmask64 kMask = (__mmask64(1) << kTail) - 1;
-    __m512i wv[O];
-    for (std::size_t o = 0; o < O; ++o) wv[o] = _mm512_xor_si512(_mm512_maskz_loadu_epi8(kMask, w + o * In + kFull * 64), flip);
-    step(wv, kFull);
-  }
-  lane_sums<I32Lanes>(acc, dots);
-}
-
 #else
 inline constexpr bool kI8DotsOffset = false;
+#endif
 
-/// dots[o * R + r] = sum_i w[o][i] * q[r][i] for O weight rows from w and R quantised rows
-/// (vpmaddubsw, maddubs_into).
+/// dots[o * R + r] = sum_i w[o][i] * q[r][i] (+ 128 sum_i q[r][i] with VNNI: kI8DotsOffset) for O
+/// weight rows from w and R quantised rows.
 template <std::size_t O, std::size_t R, std::size_t In>
 inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* dots) noexcept {
   constexpr std::size_t kS = kI8Stride<In>, kFull = In / 64, kTail = In % 64;
-  const __m512i ones = _mm512_set1_epi16(1);
   __m512i acc[O * R];
   for (auto& a : acc) a = _mm512_setzero_si512();
+#if defined(PAMOR_NN_VNNI512)
+  const __m512i flip = _mm512_set1_epi8(-128);  // w ^ 0x80 = w + 128 as an unsigned byte
+  auto step = [&](const __m512i (&wv)[O], std::size_t c) {
+    __m512i u[O];
+    for (std::size_t o = 0; o < O; ++o) u[o] = _mm512_xor_si512(wv[o], flip);
+    for (std::size_t r = 0; r < R; ++r) {
+      const __m512i xv = in_register(_mm512_load_si512(xq + r * kS + c * 64));
+      for (std::size_t o = 0; o < O; ++o) acc[o * R + r] = _mm512_dpbusd_epi32(acc[o * R + r], u[o], xv);
+    }
+  };
+#else
+  const __m512i ones = _mm512_set1_epi16(1);
   auto step = [&](const __m512i (&wv)[O], std::size_t c) {
     __m512i magnitude[O];
     __mmask64 negative[O];
@@ -250,6 +231,7 @@ inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* do
       for (std::size_t o = 0; o < O; ++o) maddubs_into(acc[o * R + r], magnitude[o], negative[o], xv, nx, ones);
     }
   };
+#endif
   for (std::size_t c = 0; c < kFull; ++c) {
     __m512i wv[O];
     for (std::size_t o = 0; o < O; ++o) {
@@ -259,7 +241,7 @@ inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* do
     step(wv, c);
   }
   if constexpr (kTail > 0) {
-    // Masked-off weights read as 0 and meet zero padding: they add nothing.
+    // Masked-off weights read as 0 (128 after vpdpbusd's flip) and meet zero padding: they add nothing.
     constexpr __mmask64 kMask = (__mmask64(1) << kTail) - 1;
     __m512i wv[O];
     for (std::size_t o = 0; o < O; ++o) wv[o] = _mm512_maskz_loadu_epi8(kMask, w + o * In + kFull * 64);
@@ -267,7 +249,6 @@ inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* do
   }
   lane_sums<I32Lanes>(acc, dots);
 }
-#endif
 
 /// y (Rows x Out) from int8 weights (row_scale required) with the inputs quantised per row.
 template <std::size_t Rows, std::size_t In, std::size_t Out>

@@ -240,33 +240,29 @@ inline void store_panel(const __m512 (&acc)[2][R], const float* bias, float* y, 
   }
 }
 
+/// y (Rows x Out) for a format whose panels multiply the inputs as they are, in fp32 (no
+/// preparation: fp32, and bf16 widened).
+template <class Fmt, std::size_t Rows, std::size_t In, std::size_t Out>
+inline void panels_on_inputs(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
+  const auto* w = static_cast<const unsigned char*>(lw.weight);
+  auto rows = [&](std::size_t begin, std::size_t end) noexcept {
+    panels_against_rows<Fmt, Rows, In, In>(w, x, begin / kPanelOutputs, end / kPanelOutputs,
+                                           [&](const auto& acc, std::size_t p, std::size_t r0) {
+      store_panel<Out>(acc, lw.bias, y, p, r0);
+    });
+  };
+  simd::run_output_rows<4 / Fmt::kGroup * In * Out, Out, kPanelOutputs>(rows, pool);  // 4 or 2 bytes a weight
+}
+
 /// y (Rows x Out) = x * W^T + bias for weights in panels (lw.layout == panels32).
 template <std::size_t Rows, std::size_t In, std::size_t Out>
 inline void linear_panels(const LinearWeights& lw, const float* x, float* y, ThreadPool* pool) noexcept {
   static_assert(Out % kPanelOutputs == 0, "panels need Out % 32 == 0");
   const auto* w = static_cast<const unsigned char*>(lw.weight);
   switch (lw.format) {
-    case WeightFormat::f32: {
-      auto rows = [&](std::size_t begin, std::size_t end) noexcept {
-        panels_against_rows<PanelF32, Rows, In, In>(w, x, begin / kPanelOutputs, end / kPanelOutputs,
-                                                [&](const auto& acc, std::size_t p, std::size_t r0) {
-          store_panel<Out>(acc, lw.bias, y, p, r0);
-        });
-      };
-      simd::run_output_rows<4 * In * Out, Out, kPanelOutputs>(rows, pool);
-      break;
-    }
+    case WeightFormat::f32: return panels_on_inputs<PanelF32, Rows, In, Out>(lw, x, y, pool);
 #if !defined(PAMOR_NN_BF16DOT512)
-    case WeightFormat::bf16: {
-      auto rows = [&](std::size_t begin, std::size_t end) noexcept {
-        panels_against_rows<PanelBf16Widened, Rows, In, In>(w, x, begin / kPanelOutputs, end / kPanelOutputs,
-                                                        [&](const auto& acc, std::size_t p, std::size_t r0) {
-          store_panel<Out>(acc, lw.bias, y, p, r0);
-        });
-      };
-      simd::run_output_rows<2 * In * Out, Out, kPanelOutputs>(rows, pool);
-      break;
-    }
+    case WeightFormat::bf16: return panels_on_inputs<PanelBf16Widened, Rows, In, Out>(lw, x, y, pool);
 #else
     case WeightFormat::bf16: {
       for_prepared_groups<Bf16Rows, Rows, In, Out, 2 * kBf16Stride<In>>(x, y, [&](const auto& xb, float* yg, auto group_rows) {
