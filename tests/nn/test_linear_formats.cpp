@@ -696,8 +696,6 @@ TEST(LinearFormats, IsaKernelsInUse) {
 #elif defined(__AVX512VNNI__) && !defined(__AVX512BF16__)
   EXPECT_STREQ(nn::linear_kernel_name(), "panels32 avx512 (fp32 fma, bf16 widened to fp32, int8 vpdpbusd)");
 #endif
-#endif
-#if defined(__AVX512F__) && defined(__AVX512BW__) && !defined(PAMOR_NN_PORTABLE_ONLY)
   EXPECT_TRUE(nn::linear_uses_isa_kernel(nn::WeightFormat::i8));  // vpdpbusd, or vpmaddubsw without VNNI
 #endif
 #if defined(__AVX512BF16__) && defined(__AVX512BW__)

@@ -174,21 +174,29 @@ template <std::size_t Rows, std::size_t In> struct QuantisedRows {
   }
 };
 
-/// acc += vpmaddwd(vpmaddubsw(magnitude, x with the weights' signs), 1), for AVX-512 without VNNI:
-/// the 4 products of every int32 lane, added in pairs into int16, then the pairs into acc.
-/// vpmaddubsw multiplies unsigned by signed bytes with int16 saturation, so the unsigned operand
-/// is |w| <= 128 and the signed one q carrying w's sign (|q| <= 127): a pair is at most
-/// 2 * 128 * 127 = 32512 and never saturates, and the sums are exactly vpdpbusd's after its
+/// A vector of int8 weights as vpmaddubsw takes them (AVX-512 without VNNI): the magnitudes
+/// |w| <= 128 as unsigned bytes (-128 -> 128) and the mask of the negative ones.
+struct MaddubsWeights {
+  __m512i magnitude;
+  __mmask64 negative;
+};
+inline MaddubsWeights maddubs_weights(__m512i w) noexcept { return {_mm512_abs_epi8(w), _mm512_movepi8_mask(w)}; }
+
+/// acc += vpmaddwd(vpmaddubsw(|w|, q with w's signs), 1): the 4 products of every int32 lane,
+/// added in pairs into int16, then the pairs into acc. vpmaddubsw multiplies unsigned by signed
+/// bytes with int16 saturation; with |w| <= 128 and |q| <= 127 a pair is at most
+/// 2 * 128 * 127 = 32512 and never saturates, so the sums are exactly vpdpbusd's after its
 /// correction. AVX-512 has no vpsignb: the signs come from blending q and -q under the mask of
-/// negative weights. One asm block: given the intrinsics, GCC 12 spills accumulators.
-inline void maddubs_into(__m512i& acc, __m512i magnitude, __mmask64 negative, __m512i x, __m512i negated_x, __m512i ones) noexcept {
+/// negative weights. One asm block, as for the other accumulating instructions of these kernels
+/// (linear_panels_avx512.hpp), so that the compiler keeps every accumulator in a register.
+inline void maddubs_into(__m512i& acc, const MaddubsWeights& w, __m512i x, __m512i negated_x, __m512i ones) noexcept {
   __m512i t;
   __asm__("vpblendmb %[nx], %[x], %[t]%{%[neg]%}\n\t"
           "vpmaddubsw %[t], %[mag], %[t]\n\t"
           "vpmaddwd %[ones], %[t], %[t]\n\t"
           "vpaddd %[t], %[acc], %[acc]"
           : [acc] "+v"(acc), [t] "=&v"(t)
-          : [mag] "v"(magnitude), [neg] "Yk"(negative), [x] "v"(x), [nx] "v"(negated_x), [ones] "v"(ones));
+          : [mag] "v"(w.magnitude), [neg] "Yk"(w.negative), [x] "v"(x), [nx] "v"(negated_x), [ones] "v"(ones));
 }
 
 /// vpdpbusd's dots are sum (w + 128) q, so QuantisedRows::offset (128 sum q) is taken off after;
@@ -219,16 +227,12 @@ inline void dot_i8(const std::int8_t* w, const std::int8_t* xq, std::int32_t* do
 #else
   const __m512i ones = _mm512_set1_epi16(1);
   auto step = [&](const __m512i (&wv)[O], std::size_t c) {
-    __m512i magnitude[O];
-    __mmask64 negative[O];
-    for (std::size_t o = 0; o < O; ++o) {
-      magnitude[o] = _mm512_abs_epi8(wv[o]);  // -128 -> 128 as an unsigned byte
-      negative[o] = _mm512_movepi8_mask(wv[o]);
-    }
+    MaddubsWeights mw[O];
+    for (std::size_t o = 0; o < O; ++o) mw[o] = maddubs_weights(wv[o]);
     for (std::size_t r = 0; r < R; ++r) {
       const __m512i xv = in_register(_mm512_load_si512(xq + r * kS + c * 64));
       const __m512i nx = _mm512_sub_epi8(_mm512_setzero_si512(), xv);
-      for (std::size_t o = 0; o < O; ++o) maddubs_into(acc[o * R + r], magnitude[o], negative[o], xv, nx, ones);
+      for (std::size_t o = 0; o < O; ++o) maddubs_into(acc[o * R + r], mw[o], xv, nx, ones);
     }
   };
 #endif

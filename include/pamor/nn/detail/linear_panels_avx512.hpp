@@ -145,7 +145,6 @@ struct PanelBf16Widened {
 struct PanelI8 {
   using Acc = __m512i;
   static constexpr std::size_t kGroup = 4;
-  static constexpr bool kOffset = kI8DotsOffset;  // true: sum (w + 128) q
   static Acc zero() noexcept { return _mm512_setzero_si512(); }
   static __m512i broadcast(const std::int8_t* row, std::size_t g) noexcept { return _mm512_set1_epi32(load_i32(row + 4 * g)); }
   static void accumulate(Acc& acc, __m512i w, __m512i x) noexcept { dpbusd_into(acc, w, x); }
@@ -159,11 +158,7 @@ struct PanelI8 {
 struct PanelI8Maddubs {
   using Acc = __m512i;
   static constexpr std::size_t kGroup = 4;
-  static constexpr bool kOffset = kI8DotsOffset;  // false: sum w q
-  struct Weights {
-    __m512i magnitude;  // |w| as unsigned bytes (-128 -> 128)
-    __mmask64 negative;
-  };
+  using Weights = MaddubsWeights;
   struct Inputs {
     __m512i x, negated;  // 4 quantised inputs in every lane, and -x
   };
@@ -173,11 +168,10 @@ struct PanelI8Maddubs {
     return {x, _mm512_sub_epi8(_mm512_setzero_si512(), x)};
   }
   static void accumulate(Acc& acc, const Weights& w, const Inputs& x) noexcept {
-    maddubs_into(acc, w.magnitude, w.negative, x.x, x.negated, _mm512_set1_epi16(1));
+    maddubs_into(acc, w, x.x, x.negated, _mm512_set1_epi16(1));
   }
   static Weights load(const unsigned char* p) noexcept {
-    const __m512i w = _mm512_xor_si512(_mm512_loadu_si512(p), _mm512_set1_epi8(-128));  // w + 128 -> w
-    return {_mm512_abs_epi8(w), _mm512_movepi8_mask(w)};
+    return maddubs_weights(_mm512_xor_si512(_mm512_loadu_si512(p), _mm512_set1_epi8(-128)));  // w + 128 -> w
   }
 };
 #endif
@@ -296,7 +290,7 @@ inline void linear_panels(const LinearWeights& lw, const float* x, float* y, Thr
             for (std::size_t r = 0; r < R; ++r) {
               // float(sum w q) * (s[r] * row_scale[o]) + bias[o], as the row kernel; vpdpbusd's
               // dots are sum (w + 128) q, from which 128 sum q is taken off.
-              const __m512i off = _mm512_set1_epi32(PanelInt8::kOffset ? xq.offset[r0 + r] : 0);
+              const __m512i off = _mm512_set1_epi32(kI8DotsOffset ? xq.offset[r0 + r] : 0);
               const __m512 s = _mm512_set1_ps(xq.scale[r0 + r]);
               const __m512 d0 = _mm512_cvtepi32_ps(_mm512_sub_epi32(acc[0][r], off));
               const __m512 d1 = _mm512_cvtepi32_ps(_mm512_sub_epi32(acc[1][r], off));
