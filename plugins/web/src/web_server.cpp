@@ -134,26 +134,38 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
     // connection and the browser would see only 1006. Past the cap Beast fails the connection.
     ws_.read_message_max(hard_cap());
     ws_.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
-      if (ec) return;
+      if (ec) {
+        self->closed_ = true;
+        return;
+      }
       self->server_.connections.fetch_add(1, std::memory_order_relaxed);
-      self->send(std::make_shared<const std::string>(self->server_.hello), false);
+      self->open_ = true;
+      if (self->closed_) {  // closed while accepting (the server is stopping)
+        self->ws_.async_close(websocket::close_code::going_away, [self](beast::error_code) {});
+        return;
+      }
+      self->queue_.push_front(std::make_shared<const std::string>(self->server_.hello));  // hello first
+      self->write_next();
       self->read();
     });
   }
 
-  /// Queues a message; a droppable one (a frame) is skipped while the browser is behind.
+  /// Queues a message; a droppable one (a frame) is skipped while the browser is behind, or
+  /// before the handshake is done. Nothing is written before then: the session is listed for
+  /// broadcasts while it accepts, and Beast frames a write issued before the handshake as a
+  /// client's (masked), which a browser must refuse.
   void send(const std::shared_ptr<const std::string>& msg, bool droppable) {
     if (closed_) return;
-    if (queue_.size() >= kSendQueueLimit && droppable) return;
+    if (droppable && (!open_ || queue_.size() >= kSendQueueLimit)) return;
     if (queue_.size() >= 4 * kSendQueueLimit) return close(websocket::close_code::policy_error);  // never reading
     queue_.push_back(msg);
-    if (queue_.size() == 1) write_next();
+    if (open_ && queue_.size() == 1) write_next();
   }
 
   void close(websocket::close_code code) {
     if (closed_) return;
     closed_ = true;
-    ws_.async_close(code, [self = shared_from_this()](beast::error_code) {});
+    if (open_) ws_.async_close(code, [self = shared_from_this()](beast::error_code) {});  // else: once accepted
   }
 
  private:
@@ -218,6 +230,7 @@ class WsSession : public std::enable_shared_from_this<WsSession> {
   WebServer::Impl& server_;
   beast::flat_buffer buffer_;
   std::deque<std::shared_ptr<const std::string>> queue_;
+  bool open_ = false;    // the handshake is done: messages may be written
   bool closed_ = false;
   double tokens_;  // commands allowed now: refilled at max_commands_per_second, at most one second's worth
   std::chrono::steady_clock::time_point last_;

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <optional>
@@ -119,6 +120,7 @@ class Client {
   }
   struct Frame {
     int opcode = -1;  ///< -1: nothing arrived
+    bool masked = false;  ///< a server must never mask (RFC 6455 5.1); a browser fails the connection
     std::string payload;
   };
   /// One server frame (unmasked, unfragmented, as the server sends them).
@@ -127,6 +129,7 @@ class Client {
     const std::string h = receive_exactly(2, ms);
     if (h.size() < 2) return f;
     f.opcode = static_cast<unsigned char>(h[0]) & 0x0f;
+    f.masked = (static_cast<unsigned char>(h[1]) & 0x80) != 0;
     std::uint64_t n = static_cast<unsigned char>(h[1]) & 0x7f;
     if (n == 126) {
       const std::string e = receive_exactly(2, ms);
@@ -136,6 +139,7 @@ class Client {
       n = 0;
       for (char c : e) n = (n << 8) | static_cast<unsigned char>(c);
     }
+    if (f.masked) receive_exactly(4, ms);  // the key: read past it (the caller fails on `masked`)
     f.payload = receive_exactly(std::size_t(n), ms);
     return f;
   }
@@ -316,6 +320,51 @@ TEST(WebServer, ATokenGuardsEveryRequestAndAnyOtherAddressNeedsOne) {
   EXPECT_FALSE(c.upgrade("/ws"));
   Client d(fx.server.port());
   EXPECT_TRUE(d.upgrade("/ws?token=s3cret-42"));
+}
+
+// A viewer is listed for broadcasts as soon as its upgrade request is read, while the handshake
+// is still being written. Frames broadcast then must wait: a write issued before the handshake
+// completes goes out masked, as a client's, and Chromium fails the connection ("A server must
+// not mask any frames"). Seen under load in the Chromium test; here many viewers connect while
+// frames and telemetry stream at the highest rate.
+TEST(WebServer, NothingIsWrittenBeforeTheHandshakeAndHelloComesFirst) {
+  web::WebOptions o = options();
+  o.frame_hz = 120;
+  Fixture fx(o);
+  std::atomic<bool> feeding{true};
+  std::thread feeder([&] {
+    runtime::StreamFrame f;
+    runtime::PrimitiveTelemetry t;
+    for (std::uint64_t i = 0; feeding.load(); ++i) {
+      f.sequence = i;
+      fx.server.on_frame(f);
+      if (i % 8 == 0) fx.server.on_primitive(t);
+      std::this_thread::sleep_for(std::chrono::microseconds(200));
+    }
+  });
+  int bad = 0;
+  for (int i = 0; i < 500 && bad == 0; ++i) {
+    Client c(fx.server.port());
+    if (!c.upgrade()) {  // also fails if a frame came before the 101 response
+      ++bad;
+      ADD_FAILURE() << "viewer " << i << ": no clean 101 response";
+      break;
+    }
+    for (int k = 0; k < 3; ++k) {
+      const Client::Frame f = c.receive_frame();
+      if (f.opcode != 1 || f.masked) {
+        ++bad;
+        ADD_FAILURE() << "viewer " << i << ", message " << k << ": opcode " << f.opcode << (f.masked ? ", masked" : "");
+        break;
+      }
+      if (k == 0 && pamor::json::parse(f.payload, "first message").at("type").as_string() != "hello") {
+        ++bad;
+        ADD_FAILURE() << "viewer " << i << ": the first message is not the hello: " << f.payload;
+      }
+    }
+  }
+  feeding = false;
+  feeder.join();
 }
 
 TEST(WebServer, RefusesViewersPastTheLimit) {
